@@ -1,0 +1,458 @@
+//! Lifting-surface geometry in AVL's geometry axes, and its validation.
+//!
+//! Axes (used by every geometry type in this crate): **x aft** along the chord,
+//! **y spanwise**, **z normal** to the reference plane, right-handed, metres.
+//! A surface is a list of sections from one end of its span to the other; the
+//! chord of every section lies along +x (AVL's convention: section twist and
+//! camber rotate the flow-tangency normals, not the panels). The normal of a
+//! surface is `x̂ × ŝ`, where `ŝ` is the spanwise direction from one section to
+//! the next, projected on the y–z plane: a wing defined from −y to +y has its
+//! normal (and its positive lift) along +z.
+//!
+//! Controls live on sections, as in AVL: a control acts on the strips between
+//! two consecutive sections that both carry it. Its hinge lies at a chord
+//! fraction (interpolated between the two sections); a positive deflection
+//! turns the panels aft of the hinge by the right-hand rule about the hinge
+//! axis, which by default runs along the hinge line in section order — for a
+//! surface defined towards +y that is trailing edge down (towards −z).
+
+pub mod avl;
+mod camber;
+pub mod mesh;
+pub mod parametric;
+
+pub use camber::Camber;
+
+use crate::vector::Vec3;
+
+/// How panel edges are distributed over an interval.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Spacing {
+    /// Equal intervals.
+    Uniform,
+    /// Bunched at both ends: `½(1 − cos πt)`.
+    #[default]
+    Cosine,
+    /// Bunched at the end of the interval only: `sin(πt/2)`.
+    Sine,
+    /// Bunched at the start of the interval only: `1 − cos(πt/2)`.
+    NegativeSine,
+}
+
+impl Spacing {
+    /// The `k`-th of `n + 1` edge positions on [0, 1].
+    pub fn edge(self, k: usize, n: usize) -> f64 {
+        self.at(k as f64 / n as f64)
+    }
+
+    /// Where the control point of interval `k` of `n` goes: the spacing
+    /// function at the interval's middle parameter, as AVL does. For cosine
+    /// spacing this is the semicircle rule, which converges much faster than
+    /// the midpoint of the two edges.
+    pub fn control(self, k: usize, n: usize) -> f64 {
+        self.at((k as f64 + 0.5) / n as f64)
+    }
+
+    fn at(self, t: f64) -> f64 {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        match self {
+            Spacing::Uniform => t,
+            Spacing::Cosine => 0.5 * (1.0 - (PI * t).cos()),
+            Spacing::Sine => (FRAC_PI_2 * t).sin(),
+            Spacing::NegativeSine => 1.0 - (FRAC_PI_2 * t).cos(),
+        }
+    }
+}
+
+/// Profile-drag polar of a surface's sections: `cd = cd0 + cd2·cl²`, applied
+/// strip by strip with the strip's local lift coefficient.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProfilePolar {
+    pub cd0: f64,
+    pub cd2: f64,
+}
+
+/// A control surface's presence on one section (AVL's `CONTROL` line).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionControl {
+    /// Control name; the same name on several surfaces moves them together.
+    pub name: String,
+    /// Hinge position as a fraction of the local chord from the leading edge (0–1).
+    pub hinge_chord_fraction: f64,
+    /// Deflection of this surface per unit control deflection.
+    pub gain: f64,
+    /// Hinge axis; `None` runs it along the hinge line in section order.
+    pub hinge_axis: Option<Vec3>,
+    /// Gain multiplier on a mirrored copy (AVL's SgnDup: +1 symmetric, −1 antisymmetric).
+    pub duplicate_sign: f64,
+}
+
+/// One spanwise station of a surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Section {
+    /// Leading-edge point, metres, geometry axes.
+    pub leading_edge_m: Vec3,
+    /// Chord along +x, metres (> 0).
+    pub chord_m: f64,
+    /// Incidence about the spanwise axis, radians, positive nose up (towards +normal).
+    pub twist_rad: f64,
+    /// Mean camber line.
+    pub camber: Camber,
+    /// Controls whose span starts, continues or ends here.
+    pub controls: Vec<SectionControl>,
+}
+
+/// A lifting surface: sections in spanwise order and how to panel it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Surface {
+    pub name: String,
+    pub sections: Vec<Section>,
+    pub chordwise_panels: usize,
+    pub chordwise_spacing: Spacing,
+    /// Total spanwise strips over the surface, shared among its segments by span.
+    pub spanwise_panels: usize,
+    pub spanwise_spacing: Spacing,
+    /// Mirror a copy about the plane `y = value` (AVL's YDUPLICATE).
+    pub mirror_y_m: Option<f64>,
+    /// Profile drag polar; `None` is an inviscid surface.
+    pub profile_polar: Option<ProfilePolar>,
+}
+
+/// Reference quantities for coefficients.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reference {
+    pub area_m2: f64,
+    pub chord_m: f64,
+    pub span_m: f64,
+    /// Default moment reference point, geometry axes.
+    pub point_m: Vec3,
+}
+
+/// A set of lifting surfaces with reference quantities.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Geometry {
+    pub surfaces: Vec<Surface>,
+    pub reference: Reference,
+}
+
+/// Limits that keep a lattice affordable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GeometryLimits {
+    /// Most panels (mirrored copies included) a lattice may have.
+    pub max_panels: usize,
+}
+
+impl Default for GeometryLimits {
+    fn default() -> Self {
+        GeometryLimits { max_panels: 20_000 }
+    }
+}
+
+/// Where in a geometry a problem was found: indices and a field name, which
+/// the wire layer turns into a JSON pointer.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Location {
+    pub surface: Option<usize>,
+    pub section: Option<usize>,
+    pub control: Option<usize>,
+    /// Field name as the domain type spells it (`chord_m`, `spanwise_panels`, …).
+    pub field: &'static str,
+}
+
+impl std::fmt::Display for Location {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if let Some(s) = self.surface {
+            write!(f, "surfaces[{s}].")?;
+        }
+        if let Some(s) = self.section {
+            write!(f, "sections[{s}].")?;
+        }
+        if let Some(c) = self.control {
+            write!(f, "controls[{c}].")?;
+        }
+        write!(f, "{}", self.field)
+    }
+}
+
+/// Why a geometry was rejected.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GeometryError {
+    #[error("{at}: must be a finite number")]
+    NotFinite { at: Location },
+    #[error("{at}: must be positive, got {value}")]
+    NotPositive { at: Location, value: f64 },
+    #[error("{at}: must be within [{min}, {max}], got {value}")]
+    OutOfRange {
+        at: Location,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
+    #[error("{at}: must be at least {min}, got {value}")]
+    TooFew {
+        at: Location,
+        value: usize,
+        min: usize,
+    },
+    #[error("{at}: the lattice would have {count} panels, more than the limit of {limit}")]
+    TooManyPanels {
+        at: Location,
+        count: usize,
+        limit: usize,
+    },
+    #[error(
+        "{at}: sections must advance along the span (section {section} does not move spanwise from, or turns back on, the one before it)"
+    )]
+    SectionsOutOfOrder { at: Location, section: usize },
+    #[error("{at}: {reason}")]
+    Invalid { at: Location, reason: String },
+}
+
+impl GeometryError {
+    /// Where the problem is.
+    pub fn location(&self) -> &Location {
+        match self {
+            GeometryError::NotFinite { at }
+            | GeometryError::NotPositive { at, .. }
+            | GeometryError::OutOfRange { at, .. }
+            | GeometryError::TooFew { at, .. }
+            | GeometryError::TooManyPanels { at, .. }
+            | GeometryError::SectionsOutOfOrder { at, .. }
+            | GeometryError::Invalid { at, .. } => at,
+        }
+    }
+}
+
+fn finite(value: f64, at: impl Fn() -> Location) -> Result<f64, GeometryError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(GeometryError::NotFinite { at: at() })
+    }
+}
+
+fn positive(value: f64, at: impl Fn() -> Location) -> Result<f64, GeometryError> {
+    finite(value, &at)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(GeometryError::NotPositive { at: at(), value })
+    }
+}
+
+fn vec_finite(v: Vec3, at: impl Fn() -> Location) -> Result<Vec3, GeometryError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(GeometryError::NotFinite { at: at() })
+    }
+}
+
+/// Spanwise direction of a segment, projected on the y–z plane.
+pub(crate) fn spanwise_yz(a: Vec3, b: Vec3) -> Vec3 {
+    Vec3::new(0.0, b.y - a.y, b.z - a.z)
+}
+
+impl Surface {
+    /// Panels of this surface including its mirrored copy.
+    pub fn panel_count(&self) -> usize {
+        let copies = if self.mirror_y_m.is_some() { 2 } else { 1 };
+        self.chordwise_panels
+            .saturating_mul(self.spanwise_panels)
+            .saturating_mul(copies)
+    }
+}
+
+impl Geometry {
+    /// Total panels of the lattice this geometry meshes into.
+    pub fn panel_count(&self) -> usize {
+        self.surfaces
+            .iter()
+            .fold(0usize, |n, s| n.saturating_add(s.panel_count()))
+    }
+
+    /// Names of all controls, in order of first appearance.
+    pub fn control_names(&self) -> Vec<String> {
+        let mut names: Vec<String> = Vec::new();
+        for surface in &self.surfaces {
+            for section in &surface.sections {
+                for c in &section.controls {
+                    if !names.contains(&c.name) {
+                        names.push(c.name.clone());
+                    }
+                }
+            }
+        }
+        names
+    }
+
+    /// Checks every value a lattice depends on; the first problem found is returned.
+    pub fn validate(&self, limits: &GeometryLimits) -> Result<(), GeometryError> {
+        let reference_at = |field| {
+            move || Location {
+                field,
+                ..Location::default()
+            }
+        };
+        positive(self.reference.area_m2, reference_at("reference.area_m2"))?;
+        positive(self.reference.chord_m, reference_at("reference.chord_m"))?;
+        positive(self.reference.span_m, reference_at("reference.span_m"))?;
+        vec_finite(self.reference.point_m, reference_at("reference.point_m"))?;
+        if self.surfaces.is_empty() {
+            return Err(GeometryError::TooFew {
+                at: reference_at("surfaces")(),
+                value: 0,
+                min: 1,
+            });
+        }
+        for (i, surface) in self.surfaces.iter().enumerate() {
+            surface.validate(i)?;
+        }
+        let count = self.panel_count();
+        if count > limits.max_panels {
+            return Err(GeometryError::TooManyPanels {
+                at: reference_at("surfaces")(),
+                count,
+                limit: limits.max_panels,
+            });
+        }
+        Ok(())
+    }
+}
+
+impl Surface {
+    fn validate(&self, index: usize) -> Result<(), GeometryError> {
+        let at = |field| {
+            move || Location {
+                surface: Some(index),
+                field,
+                ..Location::default()
+            }
+        };
+        if self.sections.len() < 2 {
+            return Err(GeometryError::TooFew {
+                at: at("sections")(),
+                value: self.sections.len(),
+                min: 2,
+            });
+        }
+        for (field, n) in [
+            ("chordwise_panels", self.chordwise_panels),
+            ("spanwise_panels", self.spanwise_panels),
+        ] {
+            if n == 0 {
+                return Err(GeometryError::TooFew {
+                    at: at(field)(),
+                    value: n,
+                    min: 1,
+                });
+            }
+        }
+        if self.spanwise_panels < self.sections.len() - 1 {
+            return Err(GeometryError::TooFew {
+                at: at("spanwise_panels")(),
+                value: self.spanwise_panels,
+                min: self.sections.len() - 1,
+            });
+        }
+        if let Some(y) = self.mirror_y_m {
+            finite(y, at("mirror_y_m"))?;
+        }
+        if let Some(p) = self.profile_polar {
+            for (field, v) in [("profile_polar.cd0", p.cd0), ("profile_polar.cd2", p.cd2)] {
+                finite(v, at(field))?;
+                if v < 0.0 {
+                    return Err(GeometryError::OutOfRange {
+                        at: at(field)(),
+                        value: v,
+                        min: 0.0,
+                        max: f64::INFINITY,
+                    });
+                }
+            }
+        }
+        let mut previous_dir: Option<Vec3> = None;
+        for (k, section) in self.sections.iter().enumerate() {
+            section.validate(index, k)?;
+            if k == 0 {
+                continue;
+            }
+            let d = spanwise_yz(self.sections[k - 1].leading_edge_m, section.leading_edge_m);
+            let scale = self.sections[k - 1].chord_m.max(section.chord_m);
+            let out_of_order =
+                d.norm() <= 1e-9 * scale || previous_dir.is_some_and(|p| p.dot(d) <= 0.0);
+            if out_of_order {
+                return Err(GeometryError::SectionsOutOfOrder {
+                    at: Location {
+                        surface: Some(index),
+                        section: Some(k),
+                        field: "leading_edge_m",
+                        control: None,
+                    },
+                    section: k,
+                });
+            }
+            previous_dir = Some(d);
+        }
+        Ok(())
+    }
+}
+
+impl Section {
+    fn validate(&self, surface: usize, section: usize) -> Result<(), GeometryError> {
+        let at = |field| {
+            move || Location {
+                surface: Some(surface),
+                section: Some(section),
+                field,
+                control: None,
+            }
+        };
+        vec_finite(self.leading_edge_m, at("leading_edge_m"))?;
+        positive(self.chord_m, at("chord_m"))?;
+        finite(self.twist_rad, at("twist_deg"))?;
+        self.camber
+            .validate()
+            .map_err(|reason| GeometryError::Invalid {
+                at: at("camber")(),
+                reason,
+            })?;
+        for (c, control) in self.controls.iter().enumerate() {
+            let at = |field| {
+                move || Location {
+                    surface: Some(surface),
+                    section: Some(section),
+                    control: Some(c),
+                    field,
+                }
+            };
+            if control.name.trim().is_empty() {
+                return Err(GeometryError::Invalid {
+                    at: at("name")(),
+                    reason: "a control needs a name".into(),
+                });
+            }
+            let h = finite(control.hinge_chord_fraction, at("hinge_chord_fraction"))?;
+            if !(0.0..1.0).contains(&h) {
+                return Err(GeometryError::OutOfRange {
+                    at: at("hinge_chord_fraction")(),
+                    value: h,
+                    min: 0.0,
+                    max: 1.0,
+                });
+            }
+            finite(control.gain, at("gain"))?;
+            finite(control.duplicate_sign, at("duplicate_sign"))?;
+            if let Some(axis) = control.hinge_axis {
+                vec_finite(axis, at("hinge_axis"))?;
+                if axis.norm() == 0.0 {
+                    return Err(GeometryError::Invalid {
+                        at: at("hinge_axis")(),
+                        reason: "a hinge axis must not be the zero vector".into(),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+}

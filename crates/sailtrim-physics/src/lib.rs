@@ -1,0 +1,14 @@
+//! sailtrim-physics: the pure physics of sails that guide high-altitude
+//! balloons — US 1976 atmosphere, lifting-surface geometry, and a
+//! vortex-lattice method with exact stability and control derivatives.
+//!
+//! This crate does no I/O and knows nothing of HTTP, async runtimes or
+//! serialisation: inputs are validated domain values, outputs plain structs,
+//! errors typed enums. SI units throughout, angles in radians.
+
+pub mod atmosphere;
+pub mod geometry;
+pub mod vector;
+pub mod vlm;
+
+pub use vector::Vec3;

@@ -1,0 +1,66 @@
+//! The vortex-lattice method: horseshoe vortices on the ¼-chord lines of a
+//! [`Lattice`](crate::geometry::mesh::Lattice), flow tangency at the ¾-chord
+//! points, forces by Kutta–Joukowski on the bound vortices, induced drag in
+//! the Trefftz plane, and exact stability and control derivatives from the
+//! unit solutions.
+//!
+//! Conventions (as AVL's, so that its numbers compare directly):
+//! - geometry axes x aft, y right (spanwise), z up; the freestream in those
+//!   axes is `V̂ = (cos α cos β, −sin β, sin α cos β)`;
+//! - `CL` is the force along `(−sin α, 0, cos α)` (stability-axis lift),
+//!   `CD` along `V̂`, `CY` along +y;
+//! - `Cl, Cm, Cn` are moments about the reference point in body axes
+//!   (x forward, y right, z down), normalised by `q·S·b`, `q·S·c`, `q·S·b`;
+//! - body rates are stability-axis rates normalised as `p·b/2V`, `q·c/2V`,
+//!   `r·b/2V`, turning about the reference point;
+//! - control deflections in radians, positive by the right-hand rule about
+//!   the hinge axis (see [`crate::geometry`]).
+
+mod evaluate;
+pub mod kernel;
+mod system;
+
+pub use evaluate::{AeroResult, Coefficients, Derivatives, Sensitivity, StripLoad};
+pub use system::{PhaseTimes, VlmSystem, assemble_influence_matrix};
+
+/// A flow condition for the lattice.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Condition {
+    /// Angle of attack, rad.
+    pub alpha_rad: f64,
+    /// Sideslip, rad.
+    pub beta_rad: f64,
+    /// Stability-axis roll rate `p·b/2V`.
+    pub roll_rate: f64,
+    /// Stability-axis pitch rate `q·c/2V`.
+    pub pitch_rate: f64,
+    /// Stability-axis yaw rate `r·b/2V`.
+    pub yaw_rate: f64,
+    /// Deflection of each lattice control (in [`Lattice::controls`](crate::geometry::mesh::Lattice::controls) order), rad.
+    pub controls_rad: Vec<f64>,
+}
+
+/// Why the VLM could not produce an answer.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum VlmError {
+    #[error("Mach number {mach} is outside the Prandtl–Glauert range [0, 0.9)")]
+    MachOutOfRange { mach: f64 },
+    #[error(
+        "the influence matrix is singular: panels coincide or a surface lies in another's wake"
+    )]
+    Singular,
+    #[error("the condition gives {given} control deflections, the lattice has {expected}")]
+    ControlCount { given: usize, expected: usize },
+    #[error("{field} must be a finite number")]
+    NotFinite { field: &'static str },
+    #[error("no control named \"{name}\"; the lattice has: {available}")]
+    UnknownControl { name: String, available: String },
+    #[error(
+        "trimming \"{control}\" to Cm = 0 did not converge (Cm = {residual} after {iterations} iterations)"
+    )]
+    TrimFailed {
+        control: String,
+        residual: f64,
+        iterations: usize,
+    },
+}

@@ -1,0 +1,272 @@
+//! The factored vortex-lattice system of one lattice at one Mach number:
+//! influence matrix, LU factors, unit circulation solutions, and the induced
+//! velocities those solutions cause at the bound-vortex midpoints.
+//!
+//! The circulation is linear in the freestream and body rates, and (with
+//! AVL's linearised control normals) in each control deflection times those:
+//! `Γ = Σₖ cₖ·Gₖ + Σ_c δ_c Σₖ cₖ·G_{c,k}` with `c = (u, v, w, p, q, r)`.
+//! So the `6·(1 + controls)` unit solutions are computed once and every
+//! condition afterwards costs O(N).
+
+use faer::Mat;
+use faer::prelude::Solve;
+
+use super::VlmError;
+use super::kernel::{horseshoe_cored, trefftz_vortex};
+use crate::geometry::mesh::Lattice;
+use crate::vector::Vec3;
+
+/// Number of base unit inputs: freestream (u, v, w) and body rates (p, q, r).
+pub const BASE_UNITS: usize = 6;
+
+/// A lattice with its influence matrix factored and its unit solutions.
+#[derive(Debug, Clone)]
+pub struct VlmSystem {
+    pub(crate) lattice: Lattice,
+    pub(crate) mach: f64,
+    /// Point about which the unit body rates turn (the lattice reference point).
+    pub(crate) rotation_center: Vec3,
+    /// Unit circulations, `units × N`, row `k` at `[k * N..(k + 1) * N]`.
+    pub(crate) gamma: Vec<f64>,
+    /// Induced velocity at each bound midpoint for each unit solution, same layout.
+    pub(crate) induced: Vec<Vec3>,
+    /// Bound-vortex midpoints and vectors (b − a), per panel.
+    pub(crate) midpoints: Vec<Vec3>,
+    pub(crate) bound_vectors: Vec<Vec3>,
+    /// Trefftz-plane normal wash at strip `s` per unit circulation of strip `t`, `[s * S + t]`.
+    pub(crate) trefftz: Vec<f64>,
+}
+
+/// Timings of the phases of [`VlmSystem::new`], for benches and logs.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PhaseTimes {
+    pub assembly_s: f64,
+    pub factorization_s: f64,
+    pub unit_solves_s: f64,
+    pub induced_s: f64,
+}
+
+impl VlmSystem {
+    /// Assembles and factors the system for `lattice` at Mach `mach` (0 ≤ M < 0.9).
+    pub fn new(lattice: Lattice, mach: f64) -> Result<VlmSystem, VlmError> {
+        Self::with_times(lattice, mach).map(|(s, _)| s)
+    }
+
+    /// As [`VlmSystem::new`], also reporting how long each phase took.
+    pub fn with_times(lattice: Lattice, mach: f64) -> Result<(VlmSystem, PhaseTimes), VlmError> {
+        if !(0.0..0.9).contains(&mach) {
+            return Err(VlmError::MachOutOfRange { mach });
+        }
+        let inv_beta = 1.0 / (1.0 - mach * mach).sqrt();
+        let mut times = PhaseTimes::default();
+        let clock = std::time::Instant::now();
+        let aic = influence_matrix(&lattice, inv_beta);
+        times.assembly_s = clock.elapsed().as_secs_f64();
+
+        let clock = std::time::Instant::now();
+        let lu = aic.partial_piv_lu();
+        check_pivots(lu.U().diagonal().column_vector().iter().copied())?;
+        times.factorization_s = clock.elapsed().as_secs_f64();
+
+        let clock = std::time::Instant::now();
+        let rotation_center = lattice.reference.point_m;
+        let mut rhs = unit_right_hand_sides(&lattice, rotation_center);
+        lu.solve_in_place(rhs.as_mut());
+        let n = lattice.panel_count();
+        let units = rhs.ncols();
+        let mut gamma = vec![0.0; units * n];
+        for k in 0..units {
+            for i in 0..n {
+                gamma[k * n + i] = rhs[(i, k)];
+            }
+        }
+        if gamma.iter().any(|g| !g.is_finite()) {
+            return Err(VlmError::Singular);
+        }
+        times.unit_solves_s = clock.elapsed().as_secs_f64();
+
+        let clock = std::time::Instant::now();
+        let midpoints: Vec<Vec3> = lattice.panels.iter().map(|p| p.bound_midpoint()).collect();
+        let bound_vectors: Vec<Vec3> = lattice
+            .panels
+            .iter()
+            .map(|p| p.bound_b - p.bound_a)
+            .collect();
+        let induced = induced_at_midpoints(&lattice, &midpoints, &gamma, units, inv_beta);
+        let trefftz = trefftz_matrix(&lattice);
+        times.induced_s = clock.elapsed().as_secs_f64();
+        Ok((
+            VlmSystem {
+                lattice,
+                mach,
+                rotation_center,
+                gamma,
+                induced,
+                midpoints,
+                bound_vectors,
+                trefftz,
+            },
+            times,
+        ))
+    }
+
+    pub fn lattice(&self) -> &Lattice {
+        &self.lattice
+    }
+
+    pub fn mach(&self) -> f64 {
+        self.mach
+    }
+
+    /// Number of unit solutions: `6·(1 + controls)`.
+    pub fn unit_count(&self) -> usize {
+        BASE_UNITS * (1 + self.lattice.controls.len())
+    }
+}
+
+/// Vortex core radius between different surfaces, as a multiple of the
+/// inducing strip's width: AVL's default (VRCOREW = 2, VRCOREC = 0). Within a
+/// surface (and its mirror image) no core is used.
+pub(crate) const CORE_PER_STRIP_WIDTH: f64 = 2.0;
+
+/// Core radius for the influence of panel `j` on a point of surface
+/// component `component_i`.
+fn core(lattice: &Lattice, component_i: usize, j: usize) -> f64 {
+    let strip = &lattice.strips[lattice.panels[j].strip];
+    if lattice.surfaces[strip.surface].source == component_i {
+        0.0
+    } else {
+        CORE_PER_STRIP_WIDTH * strip.width_m
+    }
+}
+
+/// Geometry surface (component) of each panel.
+fn components(lattice: &Lattice) -> Vec<usize> {
+    lattice
+        .panels
+        .iter()
+        .map(|p| lattice.surfaces[lattice.strips[p.strip].surface].source)
+        .collect()
+}
+
+/// `A[i][j]`: normal velocity at control point `i` induced by unit horseshoe
+/// `j`, at Mach 0. Public so that benches can time the assembly alone.
+pub fn assemble_influence_matrix(lattice: &Lattice) -> Mat<f64> {
+    influence_matrix(lattice, 1.0)
+}
+
+fn influence_matrix(lattice: &Lattice, inv_beta: f64) -> Mat<f64> {
+    let panels = &lattice.panels;
+    let n = panels.len();
+    let comp = components(lattice);
+    Mat::from_fn(n, n, |i, j| {
+        let (pi, pj) = (&panels[i], &panels[j]);
+        let core = if comp[i] == comp[j] {
+            0.0
+        } else {
+            core(lattice, comp[i], j)
+        };
+        horseshoe_cored(pi.control_point, pj.bound_a, pj.bound_b, inv_beta, core).dot(pi.normal)
+    })
+}
+
+/// Rejects a factorization with a zero or vanishing pivot.
+fn check_pivots(diagonal: impl Iterator<Item = f64>) -> Result<(), VlmError> {
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for d in diagonal {
+        if !d.is_finite() {
+            return Err(VlmError::Singular);
+        }
+        lo = lo.min(d.abs());
+        hi = hi.max(d.abs());
+    }
+    if hi == 0.0 || lo <= 1e-13 * hi {
+        return Err(VlmError::Singular);
+    }
+    Ok(())
+}
+
+/// The relative air velocity at point `r` for base unit `k` about `center`:
+/// k < 3 a unit freestream along axis k, k ≥ 3 a unit body rotation about
+/// axis k − 3, which the air meets as `−Ω × (r − center)`.
+pub(crate) fn unit_velocity(k: usize, r: Vec3, center: Vec3) -> Vec3 {
+    let e = [Vec3::X, Vec3::Y, Vec3::Z];
+    if k < 3 {
+        e[k]
+    } else {
+        -e[k - 3].cross(r - center)
+    }
+}
+
+fn unit_right_hand_sides(lattice: &Lattice, center: Vec3) -> Mat<f64> {
+    let n = lattice.panel_count();
+    let nc = lattice.controls.len();
+    let units = BASE_UNITS * (1 + nc);
+    Mat::from_fn(n, units, |i, col| {
+        let panel = &lattice.panels[i];
+        let block = col / BASE_UNITS;
+        let k = col % BASE_UNITS;
+        let normal = if block == 0 {
+            panel.normal
+        } else {
+            lattice.control_normal(i, block - 1)
+        };
+        -unit_velocity(k, panel.control_point, center).dot(normal)
+    })
+}
+
+/// Induced velocity at every bound midpoint for every unit solution.
+fn induced_at_midpoints(
+    lattice: &Lattice,
+    midpoints: &[Vec3],
+    gamma: &[f64],
+    units: usize,
+    inv_beta: f64,
+) -> Vec<Vec3> {
+    let n = midpoints.len();
+    let mut induced = vec![Vec3::ZERO; units * n];
+    let mut acc = vec![Vec3::ZERO; units];
+    let comp = components(lattice);
+    for (i, &m) in midpoints.iter().enumerate() {
+        acc.iter_mut().for_each(|a| *a = Vec3::ZERO);
+        for (j, pj) in lattice.panels.iter().enumerate() {
+            let core = if comp[i] == comp[j] {
+                0.0
+            } else {
+                core(lattice, comp[i], j)
+            };
+            let w = horseshoe_cored(m, pj.bound_a, pj.bound_b, inv_beta, core);
+            for (k, a) in acc.iter_mut().enumerate() {
+                *a += w * gamma[k * n + j];
+            }
+        }
+        for (k, a) in acc.iter().enumerate() {
+            induced[k * n + i] = *a;
+        }
+    }
+    induced
+}
+
+/// Normal wash at each strip's centre in the Trefftz plane per unit
+/// circulation of each strip (a +Γ vortex at its edge `b`, −Γ at edge `a`).
+fn trefftz_matrix(lattice: &Lattice) -> Vec<f64> {
+    let strips = &lattice.strips;
+    let ns = strips.len();
+    let mut t = vec![0.0; ns * ns];
+    for (s, ss) in strips.iter().enumerate() {
+        let centre = ss.trefftz_control;
+        let comp_s = lattice.surfaces[ss.surface].source;
+        for (u, su) in strips.iter().enumerate() {
+            let core = if lattice.surfaces[su.surface].source == comp_s {
+                0.0
+            } else {
+                CORE_PER_STRIP_WIDTH * su.width_m
+            };
+            let vb = trefftz_vortex(centre, su.trefftz_b, core);
+            let va = trefftz_vortex(centre, su.trefftz_a, core);
+            let v = [vb[0] - va[0], vb[1] - va[1]];
+            t[s * ns + u] = v[0] * ss.normal.y + v[1] * ss.normal.z;
+        }
+    }
+    t
+}

@@ -1,0 +1,309 @@
+#!/usr/bin/env python3
+"""Generate AVL reference numbers for the sailtrim-physics VLM tests.
+
+AVL 3.52 is run through the PyPI package `optvl` (a Python/f2py wrapper of
+Drela & Youngren's AVL).  Usage, from any directory:
+
+    pip install optvl==2.5.0 numpy
+    python3 crates/sailtrim-physics/tests/data/avl/generate_reference.py
+
+It reads `rect_ar6.avl` and `sail_reference.avl` next to this script and
+(re)writes `reference.json` next to it.  See README.md for the conventions.
+"""
+
+import datetime
+import importlib.metadata as md
+import json
+import math
+import os
+import platform
+import sys
+
+import numpy as np
+import optvl
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+RECT = os.path.join(HERE, "rect_ar6.avl")
+SAIL = os.path.join(HERE, "sail_reference.avl")
+OUT = os.path.join(HERE, "reference.json")
+
+# Newton tolerance of AVL's EXEC (default 2e-5).  For alpha/beta/deflection
+# constraints the solve is linear and converges in one step; a tight value only
+# matters for the trim case.
+TOL = 1e-12
+
+
+def f(x):
+    """numpy scalar/0-d array -> plain float (JSON)."""
+    return float(np.asarray(x).reshape(()))
+
+
+def solver(path):
+    return optvl.OVLSolver(geo_file=path)
+
+
+def run(s, alpha=None, mach=None, deflections=None, trim_cm_with=None):
+    """Set up one AVL run case on solver `s` and execute it."""
+    if mach is not None:
+        s.set_parameter("Mach", mach)
+    if alpha is not None:
+        s.set_variable("alpha", alpha)
+    s.set_variable("beta", 0.0)
+    for name, val in (deflections or {}).items():
+        s.set_control_deflection(name, val)
+    if trim_cm_with is not None:
+        # AVL command  "D1 PM 0":  control variable D1 is driven so that Cm = 0
+        s.set_constraint(trim_cm_with, "Cm", 0.0)
+    s.execute_run(tol=TOL)
+
+
+def forces(s):
+    t = s.get_total_forces()
+    return {
+        # stability-axis lift (near field, Kutta-Joukowski on bound vortices)
+        "CL": f(t["CL"]),
+        # Trefftz-plane (far field) quantities
+        "CDi_trefftz": f(t["CDff"]),
+        "CL_trefftz": f(t["CLff"]),
+        "CY_trefftz": f(t["CYff"]),
+        # near-field induced drag (surface force integration), for information
+        "CDi_nearfield": f(t["CDi"]),
+        # body axes (AVL "NASA" body axes: x forward, y right, z down)
+        "CX": f(t["CX"]),
+        "CY": f(t["CY"]),
+        "CZ": f(t["CZ"]),
+        "Cl": f(t["Cl"]),
+        "Cm": f(t["Cm"]),
+        "Cn": f(t["Cn"]),
+        # stability-axis roll and yaw moments (AVL Cl', Cn')
+        "Cl_stab": f(t["Cl'"]),
+        "Cn_stab": f(t["Cn'"]),
+        # span efficiency from the Trefftz plane: (CLff^2+CYff^2)/(pi*AR*CDff), AR=Bref^2/Sref
+        "e": f(t["e"]),
+    }
+
+
+def stab_derivs(s):
+    d = s.get_stab_derivs()
+    short = {
+        "CL_alpha": d["dCL/dalpha"],
+        "CD_alpha": d["dCD/dalpha"],
+        "CY_alpha": d["dCY/dalpha"],
+        "Cl_alpha": d["dCl'/dalpha"],
+        "Cm_alpha": d["dCm/dalpha"],
+        "Cn_alpha": d["dCn'/dalpha"],
+        "CL_beta": d["dCL/dbeta"],
+        "CY_beta": d["dCY/dbeta"],
+        "Cl_beta": d["dCl'/dbeta"],
+        "Cm_beta": d["dCm/dbeta"],
+        "Cn_beta": d["dCn'/dbeta"],
+        "CL_p": d["dCL/dp'"],
+        "CY_p": d["dCY/dp'"],
+        "Cl_p": d["dCl'/dp'"],
+        "Cm_p": d["dCm/dp'"],
+        "Cn_p": d["dCn'/dp'"],
+        "CL_q": d["dCL/dq'"],
+        "CY_q": d["dCY/dq'"],
+        "Cl_q": d["dCl'/dq'"],
+        "Cm_q": d["dCm/dq'"],
+        "Cn_q": d["dCn'/dq'"],
+        "CL_r": d["dCL/dr'"],
+        "CY_r": d["dCY/dr'"],
+        "Cl_r": d["dCl'/dr'"],
+        "Cm_r": d["dCm/dr'"],
+        "Cn_r": d["dCn'/dr'"],
+        "x_np": d["neutral point"],
+        "static_margin": d["static margin"],
+    }
+    return {k: f(v) for k, v in short.items()}
+
+
+def body_axis_derivs(s):
+    # AVL "SB" output: derivatives of body-axis coefficients w.r.t. the
+    # normalised body-axis velocity/rate perturbations (u,v,w)/V and
+    # (p b/2V, q c/2V, r b/2V), body axes x fwd, y right, z down.
+    return {k.replace("/", "_").replace("d", "", 1): f(v) for k, v in s.get_body_axis_derivs().items()}
+
+
+def control_derivs(s):
+    # per degree of control deflection (AVL convention)
+    out = {}
+    for k, v in s.get_control_stab_derivs().items():
+        func, ctrl = k[1:].split("/d", 1)  # "dCL/delevator" -> ("CL", "elevator")
+        func = {"Cl'": "Cl_stab", "Cn'": "Cn_stab"}.get(func, func)
+        out[f"{func}_d{ctrl}"] = f(v)
+    return out
+
+
+def surface_forces(s):
+    out = {}
+    for name, d in s.get_surface_forces().items():
+        out[name] = {k: f(d[k]) for k in ["CL", "CD", "CY", "Cl", "Cm", "Cn", "area"]}
+    return out
+
+
+def strip_loading(s, surf):
+    sd = s.get_strip_forces()[surf]
+    idx0 = s.get_surface_names().index(surf)
+    j0, j1 = s._get_surface_strip_indices(idx0)
+    rle1 = s.get_avl_fort_arr("STRP_R", "RLE1")[j0:j1]
+    rle2 = s.get_avl_fort_arr("STRP_R", "RLE2")[j0:j1]
+    cl_lift = np.asarray(sd["CL"])  # AVL FS column "cl"  (CLSTRP)
+    chord = np.asarray(sd["chord"])
+    return {
+        "y": [f(v) for v in sd["Y LE"]],
+        "y_edge_1": [f(v) for v in rle1[:, 1]],
+        "y_edge_2": [f(v) for v in rle2[:, 1]],
+        "chord": [f(v) for v in chord],
+        "width": [f(v) for v in sd["width"]],
+        "c_cl": [f(v) for v in chord * cl_lift],
+        "cl": [f(v) for v in cl_lift],
+        "c_cn_avl": [f(v) for v in sd["spanloading"]],
+        "cl_perp_avl": [f(v) for v in sd["CL perp"]],
+        "ai_rad": [f(v) for v in sd["downwash"]],
+    }
+
+
+def mesh_info(s):
+    return {"n_vortices": int(s.get_mesh_size()), "n_strips": int(s.get_num_strips())}
+
+
+def full_record(s, **case):
+    rec = dict(case)
+    rec["forces"] = forces(s)
+    rec["stability_derivatives"] = stab_derivs(s)
+    rec["body_axis_derivatives"] = body_axis_derivs(s)
+    if s.get_control_names():
+        rec["control_derivatives_per_deg"] = control_derivs(s)
+        rec["deflections_deg"] = {k: f(v) for k, v in s.get_control_deflections().items()}
+    rec["surfaces"] = surface_forces(s)
+    return rec
+
+
+def fd_checks(path, alpha, ctrl=None):
+    """Finite-difference sanity checks of AVL's analytic derivatives (units)."""
+    h = 0.01  # deg
+    s = solver(path)
+    run(s, alpha=alpha)
+    ana = f(s.get_stab_derivs()["dCL/dalpha"])
+    ana_cm = f(s.get_stab_derivs()["dCm/dalpha"])
+    run(s, alpha=alpha + h)
+    cp, mp = f(s.get_total_forces()["CL"]), f(s.get_total_forces()["Cm"])
+    run(s, alpha=alpha - h)
+    cm_, mm = f(s.get_total_forces()["CL"]), f(s.get_total_forces()["Cm"])
+    out = {
+        "alpha_deg": alpha,
+        "CL_alpha_analytic_per_rad": ana,
+        "CL_alpha_central_difference_per_rad": (cp - cm_) / (2 * math.radians(h)),
+        "Cm_alpha_analytic_per_rad": ana_cm,
+        "Cm_alpha_central_difference_per_rad": (mp - mm) / (2 * math.radians(h)),
+    }
+    if ctrl:
+        s = solver(path)
+        run(s, alpha=alpha, deflections={ctrl: 0.0})
+        a = {k: f(v) for k, v in s.get_control_stab_derivs().items()}
+        run(s, alpha=alpha, deflections={ctrl: h})
+        cp, mp = f(s.get_total_forces()["CL"]), f(s.get_total_forces()["Cm"])
+        run(s, alpha=alpha, deflections={ctrl: -h})
+        cm_, mm = f(s.get_total_forces()["CL"]), f(s.get_total_forces()["Cm"])
+        out[f"CL_d{ctrl}_analytic_per_deg"] = a[f"dCL/d{ctrl}"]
+        out[f"CL_d{ctrl}_central_difference_per_deg"] = (cp - cm_) / (2 * h)
+        out[f"Cm_d{ctrl}_analytic_per_deg"] = a[f"dCm/d{ctrl}"]
+        out[f"Cm_d{ctrl}_central_difference_per_deg"] = (mp - mm) / (2 * h)
+    return out
+
+
+def main():
+    ref = {}
+    s0 = solver(RECT)
+    ref["provenance"] = {
+        "generator": "crates/sailtrim-physics/tests/data/avl/generate_reference.py",
+        "command": "python3 crates/sailtrim-physics/tests/data/avl/generate_reference.py",
+        "avl_version": f(s0.get_avl_fort_arr("CASE_R", "VERSION")),
+        "optvl_version": md.version("optvl"),
+        "numpy_version": np.__version__,
+        "python_version": platform.python_version(),
+        "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "axes_defaults": {
+            "LNASA_SA": bool(s0.get_avl_fort_arr("CASE_L", "LNASA_SA")),
+            "LSA_RATES": bool(s0.get_avl_fort_arr("CASE_L", "LSA_RATES")),
+        },
+        "exec_tol": TOL,
+    }
+    ref["units"] = {
+        "angles_in_inputs": "deg",
+        "alpha_beta_derivatives": "per rad",
+        "rate_derivatives": "per unit p b/(2V), q c/(2V), r b/(2V) (stability axes)",
+        "control_derivatives": "per deg of control deflection",
+        "x_np": "same length unit as the .avl geometry (AVL x axis, aft positive)",
+        "span_loading": "y, chord, c_cl in geometry length units; cl dimensionless",
+    }
+
+    # ---------------------------------------------------------------- rect_ar6
+    rect = {
+        "file": "rect_ar6.avl",
+        "Sref": 6.0, "Cref": 1.0, "Bref": 6.0, "XYZref": [0.25, 0.0, 0.0],
+        "lattice": "16 chordwise (Cspace 1.0) x 60 spanwise (Sspace 1.0), single surface y=-3..+3",
+        "mesh": mesh_info(s0),
+        "runs": [],
+    }
+    for a in (0.0, 5.0):
+        s = solver(RECT)
+        run(s, alpha=a, mach=0.0)
+        rect["runs"].append(full_record(s, alpha_deg=a, beta_deg=0.0, mach=0.0))
+    rect["mach_sweep"] = []
+    for m in (0.0, 0.3, 0.5):
+        s = solver(RECT)
+        run(s, alpha=0.0, mach=m)
+        rect["mach_sweep"].append({
+            "mach": m, "alpha_deg": 0.0,
+            "CL_alpha": f(s.get_stab_derivs()["dCL/dalpha"]),
+            "Cm_alpha": f(s.get_stab_derivs()["dCm/dalpha"]),
+            "x_np": f(s.get_stab_derivs()["neutral point"]),
+        })
+    rect["checks"] = fd_checks(RECT, 5.0)
+    ref["rect_ar6"] = rect
+
+    # ---------------------------------------------------------- sail_reference
+    s = solver(SAIL)
+    sail = {
+        "file": "sail_reference.avl",
+        "Sref": 10.4, "Cref": 1.3, "Bref": 8.0, "XYZref": [0.4, 0.0, 0.0],
+        "lattice": "Wing 12 chordwise x 40 spanwise (cos/cos), Tail 8 x 16 (cos/cos)",
+        "surfaces": s.get_surface_names(),
+        "controls": s.get_control_names(),
+        "mesh": mesh_info(s),
+        "runs": [],
+    }
+    for a, de in ((0.0, 0.0), (4.0, 0.0), (8.0, 0.0), (4.0, 5.0)):
+        s = solver(SAIL)
+        run(s, alpha=a, mach=0.0, deflections={"elevator": de})
+        sail["runs"].append(full_record(s, alpha_deg=a, beta_deg=0.0, mach=0.0, elevator_deg=de))
+        if a == 4.0 and de == 0.0:
+            sail["span_loading_wing_alpha4"] = strip_loading(s, "Wing")
+            sail["span_loading_tail_alpha4"] = strip_loading(s, "Tail")
+
+    s = solver(SAIL)
+    run(s, alpha=4.0, mach=0.0, trim_cm_with="elevator")
+    tf = forces(s)
+    sail["trim_alpha4_Cm0"] = {
+        "avl_command": "A A 4 ; D1 PM 0 ; X",
+        "alpha_deg": f(s.get_variable("alpha")),
+        "elevator_deg": f(s.get_control_deflection("elevator")),
+        "CL": tf["CL"],
+        "Cm": tf["Cm"],
+        "CDi_trefftz": tf["CDi_trefftz"],
+        "e": tf["e"],
+        "stability_derivatives": stab_derivs(s),
+    }
+    sail["checks"] = fd_checks(SAIL, 4.0, ctrl="elevator")
+    ref["sail_reference"] = sail
+
+    with open(OUT, "w") as fh:
+        json.dump(ref, fh, indent=1)
+        fh.write("\n")
+    print(f"wrote {OUT}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,173 @@
+//! The command line: argument types and the commands they run. Each command
+//! returns its JSON output or a typed failure that `main` maps to an exit status.
+
+use std::io::Read;
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+use sailtrim_physics::geometry::GeometryLimits;
+
+use crate::reference;
+use crate::wire::geometry::GeometryDto;
+use crate::wire::vlm::{VlmRequest, analyze};
+use crate::wire::{InputError, atmosphere::atmosphere, from_json};
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "sailtrim",
+    version,
+    about = "Design analysis of sails that guide high-altitude balloons"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// US Standard Atmosphere 1976 at a geometric altitude (0–86 000 m), as JSON.
+    Atmosphere {
+        /// Geometric altitude above mean sea level, m.
+        #[arg(allow_negative_numbers = true)]
+        altitude_m: f64,
+    },
+    /// The vortex-lattice method alone: coefficients, derivatives, span loading.
+    Vlm(VlmArgs),
+    /// Prints a built-in example request.
+    Example {
+        /// Which request: `vlm` (the reference sail at α = 4°).
+        #[arg(default_value = "vlm")]
+        which: ExampleKind,
+    },
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum ExampleKind {
+    Vlm,
+}
+
+#[derive(Debug, Args)]
+pub struct VlmArgs {
+    /// JSON request file (`-` for standard input); absent: the reference sail.
+    pub file: Option<String>,
+    /// An AVL geometry file instead of a JSON request.
+    #[arg(long, conflicts_with = "file")]
+    pub avl: Option<PathBuf>,
+    /// Angle of attack, degrees (overrides the request's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub alpha_deg: Option<f64>,
+    /// Sideslip, degrees (overrides the request's).
+    #[arg(long, allow_negative_numbers = true)]
+    pub beta_deg: Option<f64>,
+    /// Mach number for Prandtl–Glauert.
+    #[arg(long)]
+    pub mach: Option<f64>,
+    /// Control deflection NAME=DEG (repeatable).
+    #[arg(
+        long = "control",
+        value_name = "NAME=DEG",
+        allow_negative_numbers = true
+    )]
+    pub controls: Vec<String>,
+    /// Trim this control to Cm = 0 at the given α.
+    #[arg(long)]
+    pub trim: Option<String>,
+    /// Most panels accepted.
+    #[arg(long, default_value_t = GeometryLimits::default().max_panels)]
+    pub max_panels: usize,
+}
+
+/// Why a command failed.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error("{0}")]
+    Input(#[from] InputError),
+    #[error("cannot read {path}: {source}")]
+    Read {
+        path: String,
+        source: std::io::Error,
+    },
+}
+
+impl CliError {
+    /// Exit status: 2 for bad input.
+    pub fn exit_code(&self) -> i32 {
+        2
+    }
+}
+
+fn read_text(path: &str) -> Result<String, CliError> {
+    let mut text = String::new();
+    let result = if path == "-" {
+        std::io::stdin().read_to_string(&mut text).map(|_| ())
+    } else {
+        std::fs::read_to_string(path).map(|t| text = t)
+    };
+    result.map_err(|source| CliError::Read {
+        path: path.to_string(),
+        source,
+    })?;
+    Ok(text)
+}
+
+fn to_json<T: serde::Serialize>(value: &T) -> String {
+    // Serialising our own plain structs of finite numbers cannot fail.
+    serde_json::to_string_pretty(value).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+}
+
+/// Runs a command and returns what it prints.
+pub fn run(command: Command) -> Result<String, CliError> {
+    match command {
+        Command::Atmosphere { altitude_m } => Ok(to_json(&atmosphere(altitude_m, "altitude_m")?)),
+        Command::Example { which } => match which {
+            ExampleKind::Vlm => Ok(to_json(&reference::vlm_request())),
+        },
+        Command::Vlm(args) => vlm(args),
+    }
+}
+
+fn vlm(args: VlmArgs) -> Result<String, CliError> {
+    let mut request = if let Some(path) = &args.avl {
+        let path = path.display().to_string();
+        VlmRequest {
+            geometry: GeometryDto {
+                avl: Some(read_text(&path)?),
+                ..GeometryDto::default()
+            },
+            condition: Default::default(),
+            trim: None,
+        }
+    } else if let Some(path) = &args.file {
+        from_json::<VlmRequest>(&read_text(path)?)?
+    } else {
+        reference::vlm_request()
+    };
+    let c = &mut request.condition;
+    if let Some(a) = args.alpha_deg {
+        c.alpha_deg = a;
+    }
+    if let Some(b) = args.beta_deg {
+        c.beta_deg = b;
+    }
+    if args.mach.is_some() {
+        c.mach = args.mach;
+    }
+    for spec in &args.controls {
+        let (name, deg) = spec
+            .split_once('=')
+            .and_then(|(n, d)| Some((n.trim(), d.trim().parse::<f64>().ok()?)))
+            .ok_or_else(|| {
+                InputError::field("--control", format!("expected NAME=DEG, got \"{spec}\""))
+            })?;
+        c.controls_deg.insert(name.to_string(), deg);
+    }
+    if args.trim.is_some() {
+        request.trim = args.trim.clone();
+    }
+    let limits = GeometryLimits {
+        max_panels: args.max_panels,
+    };
+    let problem = request.to_problem(&limits)?;
+    Ok(to_json(&analyze(&problem, &request)?))
+}

@@ -1,0 +1,8 @@
+//! sailtrim: design analysis of the aerodynamic sails that guide
+//! high-altitude balloons. This crate is the edge — wire format, built-in
+//! reference design and command line — over the pure physics of
+//! [`sailtrim_physics`].
+
+pub mod cli;
+pub mod reference;
+pub mod wire;

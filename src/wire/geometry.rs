@@ -1,0 +1,414 @@
+//! Geometry on the wire: a parametric sail, explicit surfaces, or AVL text,
+//! converted into a validated [`Lattice`].
+
+use serde::{Deserialize, Serialize};
+
+use sailtrim_physics::Vec3;
+use sailtrim_physics::geometry::avl::{AvlError, parse_avl};
+use sailtrim_physics::geometry::mesh::Lattice;
+use sailtrim_physics::geometry::parametric::{ParametricSail, TailParams, WingParams};
+use sailtrim_physics::geometry::{
+    Camber, Geometry, GeometryError, GeometryLimits, Location, ProfilePolar, Reference, Section,
+    SectionControl, Spacing, Surface,
+};
+
+use super::{InputError, pointer_token};
+
+/// A sail or wing geometry: exactly one of `parametric`, `surfaces` (with
+/// `reference`) or `avl`.
+///
+/// Geometry axes (AVL's): x aft along the chord, y spanwise, z normal, metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct GeometryDto {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parametric: Option<ParametricDto>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub surfaces: Option<Vec<SurfaceDto>>,
+    /// Reference quantities for `surfaces` (the parametric sail and AVL files bring their own).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference: Option<ReferenceDto>,
+    /// The text of an AVL 3.x geometry file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub avl: Option<String>,
+}
+
+/// A wing (root at y = 0, the tether end; tip at y = span) and an optional tail.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParametricDto {
+    pub wing: WingDto,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tail: Option<TailDto>,
+}
+
+fn default_wing_chordwise() -> usize {
+    12
+}
+fn default_wing_spanwise() -> usize {
+    40
+}
+fn default_tail_chordwise() -> usize {
+    8
+}
+fn default_tail_spanwise() -> usize {
+    16
+}
+fn default_elevator_fraction() -> f64 {
+    0.35
+}
+fn one() -> f64 {
+    1.0
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WingDto {
+    pub span_m: f64,
+    pub root_chord_m: f64,
+    pub tip_chord_m: f64,
+    /// Sweep of the quarter-chord line, degrees, positive tip aft.
+    #[serde(default)]
+    pub quarter_chord_sweep_deg: f64,
+    /// NACA 4-digit designation of the camber line ("4412"); absent: flat plate.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub naca: Option<String>,
+    /// Tip incidence relative to the root, degrees.
+    #[serde(default)]
+    pub tip_twist_deg: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile_polar: Option<PolarDto>,
+    #[serde(default = "default_wing_chordwise")]
+    pub chordwise_panels: usize,
+    #[serde(default = "default_wing_spanwise")]
+    pub spanwise_panels: usize,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TailDto {
+    pub span_m: f64,
+    pub chord_m: f64,
+    /// Wing-root leading edge to tail leading edge, along x, m.
+    pub arm_m: f64,
+    /// Spanwise centre of the tail, m from the wing root; default mid-span.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spanwise_center_m: Option<f64>,
+    /// Offset of the tail plane along z, m.
+    #[serde(default)]
+    pub normal_offset_m: f64,
+    #[serde(default = "default_elevator_fraction")]
+    pub elevator_chord_fraction: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub naca: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile_polar: Option<PolarDto>,
+    #[serde(default = "default_tail_chordwise")]
+    pub chordwise_panels: usize,
+    #[serde(default = "default_tail_spanwise")]
+    pub spanwise_panels: usize,
+}
+
+/// Profile drag polar `cd = cd0 + cd2·cl²`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolarDto {
+    pub cd0: f64,
+    #[serde(default)]
+    pub cd2: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SpacingDto {
+    Uniform,
+    #[default]
+    Cosine,
+    /// Bunched at the end of each interval.
+    Sine,
+    /// Bunched at the start of each interval.
+    NegativeSine,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceDto {
+    pub name: String,
+    pub sections: Vec<SectionDto>,
+    pub chordwise_panels: usize,
+    #[serde(default)]
+    pub chordwise_spacing: SpacingDto,
+    pub spanwise_panels: usize,
+    #[serde(default)]
+    pub spanwise_spacing: SpacingDto,
+    /// Mirror a copy about y = value (AVL's YDUPLICATE).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mirror_y_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile_polar: Option<PolarDto>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SectionDto {
+    pub leading_edge_m: [f64; 3],
+    pub chord_m: f64,
+    #[serde(default)]
+    pub twist_deg: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub naca: Option<String>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub controls: Vec<ControlDto>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlDto {
+    pub name: String,
+    pub hinge_chord_fraction: f64,
+    #[serde(default = "one")]
+    pub gain: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hinge_axis: Option<[f64; 3]>,
+    #[serde(default = "one")]
+    pub duplicate_sign: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceDto {
+    pub area_m2: f64,
+    pub chord_m: f64,
+    pub span_m: f64,
+    pub point_m: [f64; 3],
+}
+
+/// A converted geometry and the Mach number an AVL file may have brought.
+#[derive(Debug, Clone)]
+pub struct ConvertedGeometry {
+    pub geometry: Geometry,
+    pub avl_mach: Option<f64>,
+}
+
+fn camber(naca: &Option<String>, pointer: String) -> Result<Camber, InputError> {
+    match naca {
+        None => Ok(Camber::FlatPlate),
+        Some(d) => Camber::naca(d).map_err(|m| InputError::field(pointer, m)),
+    }
+}
+
+fn polar(p: &Option<PolarDto>) -> Option<ProfilePolar> {
+    p.map(|p| ProfilePolar {
+        cd0: p.cd0,
+        cd2: p.cd2,
+    })
+}
+
+fn spacing(s: SpacingDto) -> Spacing {
+    match s {
+        SpacingDto::Uniform => Spacing::Uniform,
+        SpacingDto::Cosine => Spacing::Cosine,
+        SpacingDto::Sine => Spacing::Sine,
+        SpacingDto::NegativeSine => Spacing::NegativeSine,
+    }
+}
+
+impl GeometryDto {
+    /// Converts and validates; `base` is the JSON pointer of this object.
+    pub fn to_geometry(&self, base: &str) -> Result<ConvertedGeometry, InputError> {
+        let given = [
+            self.parametric.is_some(),
+            self.surfaces.is_some(),
+            self.avl.is_some(),
+        ];
+        if given.iter().filter(|g| **g).count() != 1 {
+            return Err(InputError::field(
+                base,
+                "give exactly one of `parametric`, `surfaces` (with `reference`) or `avl`",
+            ));
+        }
+        if let Some(p) = &self.parametric {
+            let geometry = p
+                .to_params(&format!("{base}/parametric"))?
+                .to_geometry()
+                .map_err(|e| parametric_error(&e, &format!("{base}/parametric")))?;
+            return Ok(ConvertedGeometry {
+                geometry,
+                avl_mach: None,
+            });
+        }
+        if let Some(text) = &self.avl {
+            let file = parse_avl(text).map_err(|e| avl_error(&e, &format!("{base}/avl")))?;
+            return Ok(ConvertedGeometry {
+                geometry: file.geometry,
+                avl_mach: Some(file.mach),
+            });
+        }
+        let surfaces = self.surfaces.as_deref().unwrap_or_default();
+        let reference = self.reference.ok_or_else(|| {
+            InputError::field(
+                format!("{base}/reference"),
+                "`surfaces` need a `reference` (area_m2, chord_m, span_m, point_m)",
+            )
+        })?;
+        let mut out = Vec::with_capacity(surfaces.len());
+        for (i, s) in surfaces.iter().enumerate() {
+            let mut sections = Vec::with_capacity(s.sections.len());
+            for (k, sec) in s.sections.iter().enumerate() {
+                let at = format!("{base}/surfaces/{i}/sections/{k}");
+                sections.push(Section {
+                    leading_edge_m: Vec3::from_array(sec.leading_edge_m),
+                    chord_m: sec.chord_m,
+                    twist_rad: sec.twist_deg.to_radians(),
+                    camber: camber(&sec.naca, format!("{at}/naca"))?,
+                    controls: sec
+                        .controls
+                        .iter()
+                        .map(|c| SectionControl {
+                            name: c.name.clone(),
+                            hinge_chord_fraction: c.hinge_chord_fraction,
+                            gain: c.gain,
+                            hinge_axis: c.hinge_axis.map(Vec3::from_array),
+                            duplicate_sign: c.duplicate_sign,
+                        })
+                        .collect(),
+                });
+            }
+            out.push(Surface {
+                name: s.name.clone(),
+                sections,
+                chordwise_panels: s.chordwise_panels,
+                chordwise_spacing: spacing(s.chordwise_spacing),
+                spanwise_panels: s.spanwise_panels,
+                spanwise_spacing: spacing(s.spanwise_spacing),
+                mirror_y_m: s.mirror_y_m,
+                profile_polar: polar(&s.profile_polar),
+            });
+        }
+        Ok(ConvertedGeometry {
+            geometry: Geometry {
+                surfaces: out,
+                reference: Reference {
+                    area_m2: reference.area_m2,
+                    chord_m: reference.chord_m,
+                    span_m: reference.span_m,
+                    point_m: Vec3::from_array(reference.point_m),
+                },
+            },
+            avl_mach: None,
+        })
+    }
+
+    /// Converts, validates and meshes.
+    pub fn to_lattice(
+        &self,
+        base: &str,
+        limits: &GeometryLimits,
+    ) -> Result<(Lattice, Option<f64>), InputError> {
+        let converted = self.to_geometry(base)?;
+        let lattice = Lattice::new(&converted.geometry, limits).map_err(|e| {
+            if self.parametric.is_some() {
+                parametric_error(&e, &format!("{base}/parametric"))
+            } else if self.avl.is_some() {
+                InputError::field(format!("{base}/avl"), e.to_string())
+            } else {
+                geometry_error(&e, base)
+            }
+        })?;
+        Ok((lattice, converted.avl_mach))
+    }
+}
+
+impl ParametricDto {
+    fn to_params(&self, base: &str) -> Result<ParametricSail, InputError> {
+        let w = &self.wing;
+        let wing = WingParams {
+            span_m: w.span_m,
+            root_chord_m: w.root_chord_m,
+            tip_chord_m: w.tip_chord_m,
+            quarter_chord_sweep_rad: w.quarter_chord_sweep_deg.to_radians(),
+            camber: camber(&w.naca, format!("{base}/wing/naca"))?,
+            tip_twist_rad: w.tip_twist_deg.to_radians(),
+            profile_polar: polar(&w.profile_polar),
+            chordwise_panels: w.chordwise_panels,
+            spanwise_panels: w.spanwise_panels,
+        };
+        let tail = match &self.tail {
+            None => None,
+            Some(t) => Some(TailParams {
+                span_m: t.span_m,
+                chord_m: t.chord_m,
+                arm_m: t.arm_m,
+                spanwise_center_m: t.spanwise_center_m.unwrap_or(0.5 * w.span_m),
+                normal_offset_m: t.normal_offset_m,
+                elevator_chord_fraction: t.elevator_chord_fraction,
+                camber: camber(&t.naca, format!("{base}/tail/naca"))?,
+                profile_polar: polar(&t.profile_polar),
+                chordwise_panels: t.chordwise_panels,
+                spanwise_panels: t.spanwise_panels,
+            }),
+        };
+        Ok(ParametricSail { wing, tail })
+    }
+}
+
+fn field_pointer(field: &str) -> String {
+    let field = match field {
+        "camber" => "naca",
+        f => f,
+    };
+    field
+        .split('.')
+        .map(|t| format!("/{}", pointer_token(t)))
+        .collect()
+}
+
+/// A geometry error on explicit surfaces, as a JSON pointer below `base`.
+fn geometry_error(e: &GeometryError, base: &str) -> InputError {
+    let Location {
+        surface,
+        section,
+        control,
+        field,
+    } = e.location();
+    let mut p = base.to_string();
+    if let Some(s) = surface {
+        p.push_str(&format!("/surfaces/{s}"));
+    }
+    if let Some(s) = section {
+        p.push_str(&format!("/sections/{s}"));
+    }
+    if let Some(c) = control {
+        p.push_str(&format!("/controls/{c}"));
+    }
+    if !field.is_empty() {
+        p.push_str(&field_pointer(field));
+    }
+    InputError::field(p, message_without_location(e))
+}
+
+/// A geometry error of the parametric sail: surface 0 is the wing, 1 the tail.
+fn parametric_error(e: &GeometryError, base: &str) -> InputError {
+    let loc = e.location();
+    let mut p = base.to_string();
+    match loc.surface {
+        Some(0) => p.push_str("/wing"),
+        Some(_) => p.push_str("/tail"),
+        None => {}
+    }
+    if loc.section.is_none() && loc.field != "surfaces" {
+        p.push_str(&field_pointer(loc.field));
+    }
+    InputError::field(p, message_without_location(e))
+}
+
+/// The error's message without the location prefix that `Display` adds.
+fn message_without_location(e: &GeometryError) -> String {
+    let text = e.to_string();
+    let prefix = format!("{}: ", e.location());
+    text.strip_prefix(&prefix).unwrap_or(&text).to_string()
+}
+
+fn avl_error(e: &AvlError, pointer: &str) -> InputError {
+    InputError::field(pointer, format!("AVL file: {e}"))
+}

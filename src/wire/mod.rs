@@ -1,0 +1,115 @@
+//! The wire format: JSON request and response types (DTOs) and the one
+//! conversion layer between them and the validated physics types.
+//!
+//! Angles are degrees on the wire and radians inside; every field name carries
+//! its unit. Every rejection names the offending field by JSON pointer
+//! (RFC 6901) and says what was expected.
+
+pub mod atmosphere;
+pub mod geometry;
+pub mod vlm;
+
+use serde::de::DeserializeOwned;
+
+/// One problem with one field of a request.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FieldError {
+    /// JSON pointer to the offending field ("" for the whole document).
+    pub pointer: String,
+    /// What is wrong and what was expected.
+    pub message: String,
+}
+
+/// Why a request could not be turned into a problem to solve.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InputError {
+    /// The text is not JSON at all (or is truncated).
+    #[error("malformed JSON: {0}")]
+    Malformed(String),
+    /// Well-formed JSON that does not describe a valid problem.
+    #[error("{}", display_fields(.0))]
+    Invalid(Vec<FieldError>),
+}
+
+fn display_fields(errors: &[FieldError]) -> String {
+    errors
+        .iter()
+        .map(|e| {
+            if e.pointer.is_empty() {
+                e.message.clone()
+            } else {
+                format!("{}: {}", e.pointer, e.message)
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+impl InputError {
+    /// A single invalid field.
+    pub fn field(pointer: impl Into<String>, message: impl Into<String>) -> InputError {
+        InputError::Invalid(vec![FieldError {
+            pointer: pointer.into(),
+            message: message.into(),
+        }])
+    }
+}
+
+/// Escapes one reference token of a JSON pointer.
+pub fn pointer_token(token: &str) -> String {
+    token.replace('~', "~0").replace('/', "~1")
+}
+
+/// Parses `text` as `T`; a type mismatch or unknown field is reported with
+/// the JSON pointer of the field, a syntax error as malformed JSON.
+pub fn from_json<T: DeserializeOwned>(text: &str) -> Result<T, InputError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let parsed: Result<T, _> = serde_path_to_error::deserialize(&mut de);
+    let value = match parsed {
+        Ok(v) => v,
+        Err(e) => {
+            let inner = e.inner();
+            if inner.is_syntax() || inner.is_eof() {
+                return Err(InputError::Malformed(inner.to_string()));
+            }
+            return Err(InputError::field(
+                to_pointer(e.path()),
+                strip_position(&inner.to_string()),
+            ));
+        }
+    };
+    de.end().map_err(|e| InputError::Malformed(e.to_string()))?;
+    Ok(value)
+}
+
+fn to_pointer(path: &serde_path_to_error::Path) -> String {
+    use serde_path_to_error::Segment;
+    let mut out = String::new();
+    for segment in path.iter() {
+        match segment {
+            Segment::Seq { index } => out.push_str(&format!("/{index}")),
+            Segment::Map { key } => out.push_str(&format!("/{}", pointer_token(key))),
+            Segment::Enum { variant } => out.push_str(&format!("/{}", pointer_token(variant))),
+            Segment::Unknown => {}
+        }
+    }
+    out
+}
+
+/// serde_json appends " at line L column C" to data errors; the pointer says where.
+fn strip_position(message: &str) -> String {
+    match message.rfind(" at line ") {
+        Some(i) => message[..i].to_string(),
+        None => message.to_string(),
+    }
+}
+
+/// Checks a finite number; JSON cannot carry NaN but overflowing literals and
+/// programmatic callers can.
+pub(crate) fn finite(pointer: &str, value: f64) -> Result<f64, InputError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(InputError::field(pointer, "must be a finite number"))
+    }
+}
