@@ -194,7 +194,9 @@ impl Lattice {
         } in chord_stations
         {
             let slope = Camber::blended_slope(&seg.a.camber, &seg.b.camber, tc, fc);
-            let phi = twist + slope.atan();
+            // Nose-up twist tilts the normal aft (towards +x), a camber
+            // line rising aft tilts it forward: φ = atan(dz/dx) − twist.
+            let phi = slope.atan() - twist;
             let normal = seg.normal * phi.cos() - Vec3::X * phi.sin();
             self.panels.push(Panel {
                 strip: strip_index,
@@ -205,10 +207,12 @@ impl Lattice {
                 area_m2: (f1 - f0) * c_m * width,
             });
             for c in 0..n_controls {
-                let dn = seg.controls[c]
-                    .as_ref()
-                    .filter(|h| fc > h.hinge_fraction(tc))
-                    .map_or(Vec3::ZERO, |h| h.axis.cross(normal) * h.gain(tc));
+                // As AVL: a panel straddling the hinge deflects in
+                // proportion to the part of it that lies aft of the hinge.
+                let dn = seg.controls[c].as_ref().map_or(Vec3::ZERO, |h| {
+                    let aft = ((f1 - h.hinge_fraction(tc)) / (f1 - f0)).clamp(0.0, 1.0);
+                    h.axis.cross(normal) * (h.gain(tc) * aft)
+                });
                 self.control_normal.push(dn);
             }
         }

@@ -12,7 +12,7 @@ use faer::Mat;
 use faer::prelude::Solve;
 
 use super::VlmError;
-use super::kernel::{horseshoe_cored, trefftz_vortex};
+use super::kernel::{horseshoe, horseshoe_cored, trefftz_vortex};
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 
@@ -224,20 +224,33 @@ fn induced_at_midpoints(
     inv_beta: f64,
 ) -> Vec<Vec3> {
     let n = midpoints.len();
+    // Unit circulations panel-major, so the inner loop reads them contiguously.
+    let mut by_panel = vec![0.0; units * n];
+    for k in 0..units {
+        for j in 0..n {
+            by_panel[j * units + k] = gamma[k * n + j];
+        }
+    }
     let mut induced = vec![Vec3::ZERO; units * n];
     let mut acc = vec![Vec3::ZERO; units];
     let comp = components(lattice);
     for (i, &m) in midpoints.iter().enumerate() {
         acc.iter_mut().for_each(|a| *a = Vec3::ZERO);
         for (j, pj) in lattice.panels.iter().enumerate() {
-            let core = if comp[i] == comp[j] {
-                0.0
+            let w = if comp[i] == comp[j] {
+                horseshoe(m, pj.bound_a, pj.bound_b, inv_beta)
             } else {
-                core(lattice, comp[i], j)
+                horseshoe_cored(
+                    m,
+                    pj.bound_a,
+                    pj.bound_b,
+                    inv_beta,
+                    core(lattice, comp[i], j),
+                )
             };
-            let w = horseshoe_cored(m, pj.bound_a, pj.bound_b, inv_beta, core);
-            for (k, a) in acc.iter_mut().enumerate() {
-                *a += w * gamma[k * n + j];
+            let g = &by_panel[j * units..(j + 1) * units];
+            for (a, &gk) in acc.iter_mut().zip(g) {
+                *a += w * gk;
             }
         }
         for (k, a) in acc.iter().enumerate() {
