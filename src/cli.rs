@@ -9,6 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use sailtrim_physics::geometry::GeometryLimits;
 
 use crate::reference;
+use crate::wire::analysis::{self, AnalysisError, AnalysisLimits, AnalysisRequest};
 use crate::wire::geometry::GeometryDto;
 use crate::wire::vlm::{VlmRequest, analyze};
 use crate::wire::{InputError, atmosphere::atmosphere, from_json};
@@ -36,14 +37,20 @@ pub enum Command {
     Vlm(VlmArgs),
     /// Prints a built-in example request.
     Example {
-        /// Which request: `vlm` (the reference sail at α = 4°).
-        #[arg(default_value = "vlm")]
+        /// Which request: `analyze` (the reference design) or `vlm` (its sail at α = 4°).
+        #[arg(default_value = "analyze")]
         which: ExampleKind,
+    },
+    /// Full equilibrium analysis of a design candidate: trim, guidance, drift, stability.
+    Analyze {
+        /// JSON request file (`-` for standard input); absent: the reference design.
+        file: Option<String>,
     },
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
 pub enum ExampleKind {
+    Analyze,
     Vlm,
 }
 
@@ -83,6 +90,11 @@ pub struct VlmArgs {
 pub enum CliError {
     #[error("{0}")]
     Input(#[from] InputError),
+    #[error("no equilibrium: {message}\n{diagnostics}")]
+    NoEquilibrium {
+        message: String,
+        diagnostics: String,
+    },
     #[error("cannot read {path}: {source}")]
     Read {
         path: String,
@@ -91,9 +103,12 @@ pub enum CliError {
 }
 
 impl CliError {
-    /// Exit status: 2 for bad input.
+    /// Exit status: 2 for bad input, 3 when no equilibrium was found.
     pub fn exit_code(&self) -> i32 {
-        2
+        match self {
+            CliError::NoEquilibrium { .. } => 3,
+            _ => 2,
+        }
     }
 }
 
@@ -121,9 +136,32 @@ pub fn run(command: Command) -> Result<String, CliError> {
     match command {
         Command::Atmosphere { altitude_m } => Ok(to_json(&atmosphere(altitude_m, "altitude_m")?)),
         Command::Example { which } => match which {
+            ExampleKind::Analyze => Ok(to_json(&reference::analysis_request())),
             ExampleKind::Vlm => Ok(to_json(&reference::vlm_request())),
         },
         Command::Vlm(args) => vlm(args),
+        Command::Analyze { file } => {
+            let request = match file {
+                Some(path) => from_json::<AnalysisRequest>(&read_text(&path)?)?,
+                None => reference::analysis_request(),
+            };
+            let problem = request.to_problem(&AnalysisLimits::default())?;
+            match analysis::analyze(&problem) {
+                Ok(r) => Ok(to_json(&r)),
+                Err(AnalysisError::Input(e)) => Err(e.into()),
+                Err(AnalysisError::NoEquilibrium {
+                    message,
+                    diagnostics,
+                }) => Err(CliError::NoEquilibrium {
+                    message,
+                    diagnostics: to_json(&diagnostics),
+                }),
+                Err(AnalysisError::Deadline) => Err(CliError::NoEquilibrium {
+                    message: "the solve ran past its deadline".into(),
+                    diagnostics: "{}".into(),
+                }),
+            }
+        }
     }
 }
 

@@ -9,8 +9,23 @@
 //! - NACA 4412 camber: a common low-Reynolds cambered section (our choice);
 //! - tail 3 m × 0.8 m, 4 m behind the wing root's leading edge, elevator on the
 //!   aft 35 %: our choice, in proportion to the prototype's 2.4 m tail surface;
-//! - profile drag cd0 = 0.012 (wing), 0.010 (tail): typical at Re ≈ 7e4.
+//! - profile drag cd0 = 0.012 (wing), 0.010 (tail): typical at Re ≈ 7e4;
+//! - sail mass 50 kg: the thesis's heavier spanwise-CG case (its original
+//!   design was ≈ 90 kg, its CG study used 10 and 50 kg);
+//! - tether at the wing root (the upper end), 25 % of the root chord; centre
+//!   of mass 60 % of the span below it at 30 % of the local chord (ballast
+//!   near the lower end): our choice;
+//! - CL_max 1.0 at Re ≈ 7e4 (thesis), elevator ±20° (our choice);
+//! - balloon radius 50 m (volume 523 599 m³), drag coefficient 0.47, floating
+//!   at 35 km with the sail hanging at zero lift; tether 15 km (thesis);
+//! - wind 10 m/s at 20 km, 30 m/s at 35 km, from the west, linear between:
+//!   the thesis's 20 m/s difference between 35 and 20 km;
+//! - control CL = 0.8: below CL_max with a margin (our choice).
 
+use crate::wire::analysis::{
+    AnalysisRequest, BalloonDto, ControlDto, ControlModeDto, SailDto, TetherDto, WindDto,
+    WindRowDto,
+};
 use crate::wire::geometry::{GeometryDto, ParametricDto, PolarDto, TailDto, WingDto};
 use crate::wire::vlm::{ConditionDto, VlmRequest};
 
@@ -62,5 +77,62 @@ pub fn vlm_request() -> VlmRequest {
             ..ConditionDto::default()
         },
         trim: None,
+    }
+}
+
+/// Span, chords and the wing's leading edge at a spanwise station of the
+/// reference wing, for the centre of mass.
+fn reference_center_of_mass_m() -> [f64; 3] {
+    let (span, root, tip) = (8.0, 1.6, 1.0);
+    let y = 0.6 * span;
+    let chord = root + (tip - root) * y / span;
+    // Straight quarter-chord line at x = 0.25·root.
+    let leading_edge = 0.25 * root - 0.25 * chord;
+    [leading_edge + 0.3 * chord, y, 0.0]
+}
+
+/// The reference design as an analysis request.
+pub fn analysis_request() -> AnalysisRequest {
+    AnalysisRequest {
+        sail: SailDto {
+            mass_kg: 50.0,
+            center_of_mass_m: reference_center_of_mass_m(),
+            tether_point_m: [0.25 * 1.6, 0.0, 0.0],
+            geometry: Some(sail_geometry()),
+            cl_max: 1.0,
+            section_cl_max: 1.2,
+            elevator_limit_deg: 20.0,
+            elevator_control: "elevator".into(),
+            controls_deg: Default::default(),
+        },
+        balloon: BalloonDto {
+            mass_kg: None,
+            float_altitude_m: Some(35_000.0),
+            volume_m3: None,
+            radius_m: Some(50.0),
+            drag_coefficient: 0.47,
+        },
+        tether: TetherDto { length_m: 15_000.0 },
+        wind: WindDto {
+            profile: vec![
+                WindRowDto {
+                    altitude_m: 20_000.0,
+                    east_mps: 10.0,
+                    north_mps: 0.0,
+                },
+                WindRowDto {
+                    altitude_m: 35_000.0,
+                    east_mps: 30.0,
+                    north_mps: 0.0,
+                },
+            ],
+        },
+        control: ControlDto {
+            mode: ControlModeDto::Cl,
+            value: 0.8,
+        },
+        aero_model: None,
+        constants: None,
+        solver: None,
     }
 }

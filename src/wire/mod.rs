@@ -5,6 +5,7 @@
 //! its unit. Every rejection names the offending field by JSON pointer
 //! (RFC 6901) and says what was expected.
 
+pub mod analysis;
 pub mod atmosphere;
 pub mod geometry;
 pub mod vlm;

@@ -249,7 +249,7 @@ fn push_derivatives(out: &mut Map<String, Value>, s: &Sensitivity, suffix: &str,
     }
 }
 
-fn derivatives_map(d: &Derivatives, controls: &[String]) -> Map<String, Value> {
+pub(crate) fn derivatives_map(d: &Derivatives, controls: &[String]) -> Map<String, Value> {
     let mut out = Map::new();
     push_derivatives(&mut out, &d.alpha, "alpha_per_rad", 1.0);
     push_derivatives(&mut out, &d.beta, "beta_per_rad", 1.0);

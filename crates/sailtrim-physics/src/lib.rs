@@ -7,8 +7,13 @@
 //! errors typed enums. SI units throughout, angles in radians.
 
 pub mod atmosphere;
+pub mod balloon;
+pub mod closed_form;
+pub mod equilibrium;
+pub mod frames;
 pub mod geometry;
 pub mod vector;
 pub mod vlm;
+pub mod wind;
 
 pub use vector::Vec3;

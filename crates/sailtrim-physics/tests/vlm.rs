@@ -215,14 +215,10 @@ fn elliptic_wing(ar: f64, n: usize) -> Geometry {
             section(v(-0.25 * c, y, 0.0), c)
         })
         .collect();
+    let mut wing = surface(sections, n, 12, Spacing::Cosine);
+    wing.spanwise_spacing = Spacing::Uniform;
     Geometry {
-        surfaces: vec![surface(sections, n, 12, Spacing::Cosine)]
-            .into_iter()
-            .map(|mut s| {
-                s.spanwise_spacing = Spacing::Uniform;
-                s
-            })
-            .collect(),
+        surfaces: vec![wing],
         reference: reference(PI * b / 4.0, 1.0, b, Vec3::ZERO),
     }
 }
@@ -250,6 +246,7 @@ fn with_semicircle_stations(mut lattice: Lattice, g: &Geometry) -> Lattice {
         for p in &mut lattice.panels[strip.first_panel..strip.first_panel + strip.panel_count] {
             // The mesh put the control point at mid-strip, where the strip's
             // leading edge and chord are given.
+            assert!((p.control_point.y - strip.leading_edge_m.y).abs() < 1e-12);
             let fc = (p.control_point.x - strip.leading_edge_m.x) / strip.chord_m;
             p.control_point = le + Vec3::X * (chord * fc);
         }
@@ -302,7 +299,8 @@ fn elliptic_wings_meshed_strip_by_strip_approach_unit_span_efficiency_as_strips_
 
 // --------------------------------------------------- Warren-12 (vlm-cases §3)
 
-fn warren_12(span_panels_per_half: usize, chord_panels: usize) -> Geometry {
+/// Warren-12, mirrored about y = 0, `span_panels_per_half` × `chord_panels`.
+fn warren_12(span_panels_per_half: usize, chord_panels: usize, spacing: Spacing) -> Geometry {
     let semispan = 2f64.sqrt();
     let tip_x = semispan * 53.54f64.to_radians().tan();
     let mut wing = surface(
@@ -312,7 +310,7 @@ fn warren_12(span_panels_per_half: usize, chord_panels: usize) -> Geometry {
         ],
         span_panels_per_half,
         chord_panels,
-        Spacing::Cosine,
+        spacing,
     );
     wing.mirror_y_m = Some(0.0);
     Geometry {
@@ -323,18 +321,56 @@ fn warren_12(span_panels_per_half: usize, chord_panels: usize) -> Geometry {
 
 #[test]
 fn warren_12_matches_published_and_avl_derivatives() {
-    let s = system(&warren_12(12, 12));
+    // vlm-cases §3 counts this wing's lattices per half (YDUPLICATE): its 4×1
+    // and 8×4 uniform and 40×20 cosine AVL numbers are reproduced to four
+    // digits only with that many panels on each half.
+    for (n_span, n_chord, spacing, cla_avl, cma_avl) in [
+        (4, 1, Spacing::Uniform, 2.904, -3.304),
+        (8, 4, Spacing::Uniform, 2.833, -3.241),
+        (24, 12, Spacing::Cosine, 2.7436, -3.0951),
+        (40, 20, Spacing::Cosine, 2.7462, -3.1003),
+    ] {
+        let s = system(&warren_12(n_span, n_chord, spacing));
+        let d = derivatives(&at_alpha(&s, 0.0)).clone();
+        let what = format!("Warren-12 {n_span}x{n_chord} {spacing:?}");
+        assert_rel(
+            &format!("{what} CL_alpha vs AVL"),
+            d.alpha.coefficients.cl,
+            cla_avl,
+            0.005,
+        );
+        assert_rel(
+            &format!("{what} Cm_alpha vs AVL"),
+            d.alpha.coefficients.pitch,
+            cma_avl,
+            0.005,
+        );
+    }
+    let s = system(&warren_12(24, 12, Spacing::Cosine));
     let r = at_alpha(&s, 0.0);
     let d = derivatives(&r);
-    let (cla, cma) = (d.alpha.coefficients.cl, d.alpha.coefficients.pitch);
-    assert_rel("Warren-12 CL_alpha vs published", cla, 2.743, 0.01);
-    assert_rel("Warren-12 Cm_alpha vs published", cma, -3.10, 0.01);
-    assert_rel("Warren-12 CL_alpha vs AVL 24x12", cla, 2.7436, 0.005);
-    assert_rel("Warren-12 Cm_alpha vs AVL 24x12", cma, -3.0951, 0.005);
     assert_rel(
-        "Warren-12 x_np",
+        "Warren-12 CL_alpha vs published",
+        d.alpha.coefficients.cl,
+        2.743,
+        0.01,
+    );
+    assert_rel(
+        "Warren-12 Cm_alpha vs published",
+        d.alpha.coefficients.pitch,
+        -3.10,
+        0.01,
+    );
+    assert_rel(
+        "Warren-12 x_np [from the apex]",
         d.neutral_point_x_m(0.0, 1.0),
         1.129,
+        0.005,
+    );
+    assert_rel(
+        "Warren-12 e vs AVL",
+        at_alpha(&s, 5.0).span_efficiency.unwrap(),
+        0.992,
         0.005,
     );
 }
@@ -487,14 +523,11 @@ fn compressibility_follows_prandtl_glauert_and_the_gothert_rule() {
         assert_rel(&format!("M {mach} CL_alpha vs AVL"), cla, avl, 0.005);
         // Göthert: the wing at Mach M is the incompressible wing stretched
         // by 1/β along x, i.e. of aspect ratio β·AR, lift coefficient × 1/β.
+        // For the lattice (same panels, stretched) this is an identity of the
+        // Prandtl–Glauert transformation, hence the tight tolerance.
         let beta = (1.0 - mach * mach).sqrt();
         let gothert = lift_slope(&system(&rectangle(6.0 * beta, 60, 16))) / beta;
-        assert_rel(
-            &format!("M {mach} CL_alpha vs Göthert"),
-            cla,
-            gothert,
-            0.002,
-        );
+        assert_rel(&format!("M {mach} CL_alpha vs Göthert"), cla, gothert, 1e-6);
     }
 }
 
@@ -703,14 +736,16 @@ fn half_wing(spacing: Spacing, spanwise_panels: usize) -> Surface {
         }],
         ..section(le, chord)
     };
-    // Segment spans 1.5 and 1.5: equal shares, so ties in `share_strips`.
+    // Two segments of exactly equal span (1.25 in the y–z plane; the outer
+    // one with 36.9° dihedral): an odd number of strips cannot be shared
+    // equally between them.
     Surface {
         name: "half wing".into(),
         ..surface(
             vec![
-                wing_section(Vec3::ZERO, 1.4, 0.0),
-                wing_section(v(0.3, 1.5, 0.0), 1.1, -1.0),
-                wing_section(v(0.7, 3.0, 0.3), 0.6, -3.0),
+                wing_section(Vec3::ZERO, 1.0, 0.0),
+                wing_section(v(0.2, 1.25, 0.0), 0.8, -1.0),
+                wing_section(v(0.45, 2.25, 0.75), 0.5, -3.0),
             ],
             spanwise_panels,
             5,
@@ -732,7 +767,7 @@ fn mirroring_a_half_wing_builds_the_mirror_image_of_it() {
             half.mirror_y_m = Some(0.0);
             let g = Geometry {
                 surfaces: vec![half],
-                reference: reference(7.0, 1.0, 6.0, v(0.3, 0.0, 0.0)),
+                reference: reference(3.9, 0.8, 4.5, v(0.3, 0.0, 0.0)),
             };
             let l = lattice(&g);
             let (right, left) = (&l.surfaces[0], &l.surfaces[1]);
@@ -779,7 +814,7 @@ fn mirroring_a_half_wing_builds_the_mirror_image_of_it() {
 fn a_mirrored_half_wing_equals_the_full_wing_built_explicitly() {
     let mut half = half_wing(Spacing::Cosine, 12);
     half.mirror_y_m = Some(0.0);
-    let reference = reference(7.0, 1.0, 6.0, v(0.3, 0.0, 0.0));
+    let reference = reference(3.9, 0.8, 4.5, v(0.3, 0.0, 0.0));
     let mirrored = Geometry {
         surfaces: vec![half.clone()],
         reference,
@@ -940,7 +975,7 @@ fn lift_converges_as_the_lattice_is_refined() {
         camber: naca,
         ..section(le, chord)
     };
-    let cl: Vec<f64> = [(4, 2), (8, 4), (16, 8), (32, 16)]
+    let cl: Vec<f64> = [(8, 4), (16, 8), (32, 16), (64, 32)]
         .iter()
         .map(|&(ns, nc)| {
             let mut wing = surface(
@@ -1100,21 +1135,33 @@ fn analytic_derivatives_equal_central_differences() {
 
 // --------------------------------------------------- thin-airfoil theory
 
-/// −(1/π) ∫₀^π s(x(θ)) (cos θ − 1) dθ with x = (1 − cos θ)/2, by composite
-/// Simpson on [0, θ_k] and [θ_k, π] where `θ_k` is a kink of the slope `s`.
+/// −(1/π) ∫₀^π s(x(θ)) (cos θ − 1) dθ with x = (1 − cos θ)/2: composite
+/// 3-point Gauss–Legendre on [0, θ_k] and [θ_k, π], where θ_k is the angle of
+/// `kink_x`, a point where the slope `s` is not smooth (never evaluated there).
 fn thin_airfoil_zero_lift_angle(slope: impl Fn(f64) -> f64, kink_x: f64) -> f64 {
     let f = |t: f64| slope(0.5 * (1.0 - t.cos())) * (t.cos() - 1.0);
-    let simpson = |a: f64, b: f64| {
-        let n = 20_000;
-        let hh = (b - a) / n as f64;
-        let mut sum = f(a) + f(b);
-        for i in 1..n {
-            sum += f(a + i as f64 * hh) * if i % 2 == 1 { 4.0 } else { 2.0 };
-        }
-        sum * hh / 3.0
+    let (nodes, weights) = (
+        [-(0.6f64).sqrt(), 0.0, (0.6f64).sqrt()],
+        [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0],
+    );
+    let gauss = |a: f64, b: f64| {
+        let n = 2000;
+        let h = (b - a) / n as f64;
+        (0..n)
+            .map(|i| {
+                let mid = a + (i as f64 + 0.5) * h;
+                nodes
+                    .iter()
+                    .zip(weights)
+                    .map(|(x, w)| w * f(mid + 0.5 * h * x))
+                    .sum::<f64>()
+                    * 0.5
+                    * h
+            })
+            .sum::<f64>()
     };
     let tk = (1.0 - 2.0 * kink_x).acos();
-    -(simpson(0.0, tk) + simpson(tk, PI)) / PI
+    -(gauss(0.0, tk) + gauss(tk, PI)) / PI
 }
 
 /// Zero-lift angle of a lattice, by Newton iteration on CL(α).
@@ -1170,6 +1217,25 @@ fn a_high_aspect_ratio_wing_follows_thin_airfoil_theory() {
         d.controls[0].coefficients.cl > 0.0,
         "trailing edge down (hinge along +y) adds lift"
     );
+    // The default hinge axis runs along the hinge line in section order (+y
+    // here): an explicit +y axis is the same control, a −y axis its opposite.
+    for (axis, sign) in [(Vec3::Y, 1.0), (-Vec3::Y, -1.0)] {
+        let mut explicit = g.clone();
+        for sec in &mut explicit.surfaces[0].sections {
+            sec.controls[0].hinge_axis = Some(axis);
+        }
+        let cl_delta = derivatives(&at_alpha(&system(&explicit), 0.0)).controls[0]
+            .coefficients
+            .cl;
+        let want = sign * d.controls[0].coefficients.cl;
+        assert_same(
+            "CL_delta with an explicit hinge axis",
+            cl_delta,
+            want,
+            1e-12,
+            want.abs(),
+        );
+    }
     assert_rel(
         "flap effectiveness CL_delta/CL_alpha",
         d.controls[0].coefficients.cl / d.alpha.coefficients.cl,
@@ -1326,11 +1392,367 @@ fn bad_conditions_are_typed_errors() {
 }
 
 #[test]
-fn a_surface_lying_on_another_makes_a_singular_system() {
-    let mut g = rectangle(6.0, 10, 4);
-    g.surfaces.push(g.surfaces[0].clone());
+fn a_surface_mirrored_onto_itself_makes_a_singular_system() {
+    // A fin in the plane y = 0 mirrored about y = 0: every panel twice.
+    let mut fin = surface(
+        vec![section(Vec3::ZERO, 1.0), section(v(0.3, 0.0, 2.0), 0.7)],
+        8,
+        4,
+        Spacing::Cosine,
+    );
+    fin.mirror_y_m = Some(0.0);
+    let g = Geometry {
+        surfaces: vec![fin],
+        reference: reference(1.7, 0.85, 2.0, Vec3::ZERO),
+    };
     assert_eq!(
         VlmSystem::new(lattice(&g), 0.0).unwrap_err(),
         VlmError::Singular
+    );
+}
+
+// ------------------------------------- AVL reference data (tests/data/avl)
+
+/// `reference.json`: AVL 3.52 runs on `rect_ar6.avl` and `sail_reference.avl`
+/// (provenance and conventions in `tests/data/avl/README.md`).
+const AVL_REFERENCE: &str = include_str!("data/avl/reference.json");
+
+fn avl_reference() -> serde_json::Value {
+    serde_json::from_str(AVL_REFERENCE).expect("reference.json parses")
+}
+
+/// The number at JSON pointer `path` under `v`.
+#[track_caller]
+fn num(v: &serde_json::Value, path: &str) -> f64 {
+    v.pointer(path)
+        .and_then(serde_json::Value::as_f64)
+        .unwrap_or_else(|| panic!("reference.json has no number at {path}"))
+}
+
+/// `sail_reference.avl` as a parametric sail: the wing's quarter-chord line
+/// is straight and unswept, the tail a flat rectangle with a 35 % elevator;
+/// AVL's Cref 1.3 replaces the wing's mean aerodynamic chord (1.3231).
+fn avl_sail_reference() -> Geometry {
+    let sail = ParametricSail {
+        wing: WingParams {
+            span_m: 8.0,
+            root_chord_m: 1.6,
+            tip_chord_m: 1.0,
+            quarter_chord_sweep_rad: 0.0,
+            camber: Camber::naca("4412").unwrap(),
+            tip_twist_rad: 0.0,
+            profile_polar: None,
+            chordwise_panels: 12,
+            spanwise_panels: 40,
+        },
+        tail: Some(TailParams {
+            span_m: 3.0,
+            chord_m: 0.8,
+            arm_m: 4.0,
+            spanwise_center_m: 4.0,
+            normal_offset_m: 0.0,
+            elevator_chord_fraction: 0.35,
+            camber: Camber::FlatPlate,
+            profile_polar: None,
+            chordwise_panels: 8,
+            spanwise_panels: 16,
+        }),
+    };
+    let mut g = sail.to_geometry().unwrap();
+    assert_eq!(g.reference.area_m2, 10.4);
+    g.reference.chord_m = 1.3;
+    g
+}
+
+/// Our stability derivatives in AVL's form (per radian, rates per unit
+/// normalised stability-axis rate, roll and yaw moments in stability axes).
+fn avl_form(d: &Derivatives, r: &AeroResult, alpha_rad: f64) -> Vec<(&'static str, f64)> {
+    let stab = |s: &Sensitivity| stability_axes(s.coefficients.roll, s.coefficients.yaw, alpha_rad);
+    let mut out = vec![];
+    for (suffix, s) in [
+        ("alpha", &d.alpha),
+        ("beta", &d.beta),
+        ("p", &d.roll_rate),
+        ("q", &d.pitch_rate),
+        ("r", &d.yaw_rate),
+    ] {
+        let (mut cl, mut cn) = stab(s);
+        if suffix == "alpha" {
+            // d/dα of Cl' and Cn' includes the turn of the stability axes.
+            let c = r.coefficients();
+            let (dcl, dcn) = stability_axes(c.yaw, -c.roll, alpha_rad);
+            cl += dcl;
+            cn += dcn;
+        }
+        let names: [&'static str; 6] = match suffix {
+            "alpha" => [
+                "CL_alpha", "CD_alpha", "CY_alpha", "Cl_alpha", "Cm_alpha", "Cn_alpha",
+            ],
+            "beta" => [
+                "CL_beta", "CD_beta", "CY_beta", "Cl_beta", "Cm_beta", "Cn_beta",
+            ],
+            "p" => ["CL_p", "CD_p", "CY_p", "Cl_p", "Cm_p", "Cn_p"],
+            "q" => ["CL_q", "CD_q", "CY_q", "Cl_q", "Cm_q", "Cn_q"],
+            _ => ["CL_r", "CD_r", "CY_r", "Cl_r", "Cm_r", "Cn_r"],
+        };
+        let c = &s.coefficients;
+        out.extend(names.into_iter().zip([c.cl, c.cd, c.cy, cl, c.pitch, cn]));
+    }
+    out
+}
+
+/// Compares `ours` with the number at `path`, relative to it within `tol`.
+#[track_caller]
+fn check_avl(avl: &serde_json::Value, what: &str, path: &str, ours: f64, tol: f64) {
+    assert_rel(
+        &format!("{what} {}", path.rsplit('/').next().unwrap()),
+        ours,
+        num(avl, path),
+        tol,
+    );
+}
+
+#[test]
+fn the_avl_rectangle_reference_is_reproduced() {
+    let avl = avl_reference();
+    let s = system(&rectangle(6.0, 60, 16));
+    // α = 0: no load at all, derivatives as AVL's.
+    let base = "/rect_ar6/runs/0";
+    assert_eq!(num(&avl, &format!("{base}/alpha_deg")), 0.0);
+    let r = at_alpha(&s, 0.0);
+    for (name, x) in six(r.coefficients()) {
+        assert!(x.abs() < 1e-12, "{name} at α = 0: {x:e}");
+    }
+    for (name, ours) in avl_form(derivatives(&r), &r, 0.0) {
+        if matches!(name, "CL_alpha" | "Cm_alpha" | "Cl_p" | "CL_q" | "Cm_q") {
+            check_avl(
+                &avl,
+                "rect α 0",
+                &format!("{base}/stability_derivatives/{name}"),
+                ours,
+                0.01,
+            );
+        }
+    }
+    check_avl(
+        &avl,
+        "rect α 0",
+        &format!("{base}/stability_derivatives/x_np"),
+        derivatives(&r).neutral_point_x_m(0.25, 1.0),
+        0.01,
+    );
+
+    let base = "/rect_ar6/runs/1";
+    let alpha = num(&avl, &format!("{base}/alpha_deg"));
+    let r = at_alpha(&s, alpha);
+    let c = r.coefficients();
+    for (name, ours) in [
+        ("CL", c.cl),
+        ("CDi_trefftz", c.cdi),
+        ("CDi_nearfield", c.cdi_near_field),
+        ("Cm", c.pitch),
+        ("e", r.span_efficiency.unwrap()),
+    ] {
+        check_avl(
+            &avl,
+            "rect α 5",
+            &format!("{base}/forces/{name}"),
+            ours,
+            0.01,
+        );
+    }
+    let d = derivatives(&r);
+    check_avl(
+        &avl,
+        "rect α 5",
+        &format!("{base}/stability_derivatives/CD_alpha"),
+        d.alpha.coefficients.cdi_near_field,
+        0.02,
+    );
+    for (name, ours) in avl_form(d, &r, alpha.to_radians()) {
+        if matches!(
+            name,
+            "CL_alpha" | "Cm_alpha" | "Cl_p" | "Cn_p" | "CL_q" | "Cm_q" | "Cl_r" | "Cn_r"
+        ) {
+            check_avl(
+                &avl,
+                "rect α 5",
+                &format!("{base}/stability_derivatives/{name}"),
+                ours,
+                0.02,
+            );
+        }
+    }
+
+    for k in 1..3 {
+        let base = format!("/rect_ar6/mach_sweep/{k}");
+        let mach = num(&avl, &format!("{base}/mach"));
+        let r = at_alpha(&system_at_mach(&rectangle(6.0, 60, 16), mach), 0.0);
+        let d = derivatives(&r);
+        let what = format!("rect M {mach}");
+        check_avl(
+            &avl,
+            &what,
+            &format!("{base}/CL_alpha"),
+            d.alpha.coefficients.cl,
+            0.005,
+        );
+        check_avl(
+            &avl,
+            &what,
+            &format!("{base}/Cm_alpha"),
+            d.alpha.coefficients.pitch,
+            0.01,
+        );
+        check_avl(
+            &avl,
+            &what,
+            &format!("{base}/x_np"),
+            d.neutral_point_x_m(0.25, 1.0),
+            0.005,
+        );
+    }
+}
+
+#[test]
+fn the_avl_sail_reference_is_reproduced() {
+    let avl = avl_reference();
+    let s = system(&avl_sail_reference());
+    let per_deg = PI / 180.0;
+    for run in 0..4 {
+        let base = format!("/sail_reference/runs/{run}");
+        let alpha = num(&avl, &format!("{base}/alpha_deg"));
+        let elevator = num(&avl, &format!("{base}/elevator_deg"));
+        let what = format!("sail α {alpha} δe {elevator}");
+        let c = Condition {
+            controls_rad: vec![elevator.to_radians()],
+            ..condition(&s, alpha)
+        };
+        let r = s.evaluate_with_derivatives(&c).unwrap();
+        let k = r.coefficients();
+        for (name, ours) in [
+            ("CL", k.cl),
+            ("CDi_trefftz", k.cdi),
+            ("CDi_nearfield", k.cdi_near_field),
+            ("CY", k.cy),
+            ("Cl", k.roll),
+            ("Cm", k.pitch),
+            ("Cn", k.yaw),
+            ("e", r.span_efficiency.unwrap()),
+        ] {
+            check_avl(&avl, &what, &format!("{base}/forces/{name}"), ours, 0.01);
+        }
+        let d = derivatives(&r);
+        check_avl(
+            &avl,
+            &what,
+            &format!("{base}/stability_derivatives/CD_alpha"),
+            d.alpha.coefficients.cdi_near_field,
+            0.02,
+        );
+        for (name, ours) in avl_form(d, &r, alpha.to_radians()) {
+            // β-derivatives differ between AVL versions (vlm-cases §5, README): not compared.
+            if name.ends_with("_beta") || name.starts_with("CD_") {
+                continue;
+            }
+            check_avl(
+                &avl,
+                &what,
+                &format!("{base}/stability_derivatives/{name}"),
+                ours,
+                0.02,
+            );
+        }
+        check_avl(
+            &avl,
+            &what,
+            &format!("{base}/stability_derivatives/x_np"),
+            d.neutral_point_x_m(0.4, 1.3),
+            0.005,
+        );
+        let e = &d.controls[0].coefficients;
+        let (cl_stab, cn_stab) = stability_axes(e.roll, e.yaw, alpha.to_radians());
+        for (name, ours) in [
+            ("CL", e.cl),
+            ("CD", e.cdi_near_field),
+            ("Cl", e.roll),
+            ("Cm", e.pitch),
+            ("Cn", e.yaw),
+            ("Cl_stab", cl_stab),
+            ("Cn_stab", cn_stab),
+        ] {
+            check_avl(
+                &avl,
+                &what,
+                &format!("{base}/control_derivatives_per_deg/{name}_delevator"),
+                ours * per_deg,
+                0.02,
+            );
+        }
+    }
+
+    // Strip loading at α = 4°: c·cl strip by strip (wing strips, then tail).
+    let r = at_alpha(&s, 4.0);
+    let mut strips = r.strips.iter();
+    for key in ["span_loading_wing_alpha4", "span_loading_tail_alpha4"] {
+        let loading = avl
+            .pointer(&format!("/sail_reference/{key}/c_cl"))
+            .unwrap()
+            .as_array()
+            .unwrap();
+        let widths = avl
+            .pointer(&format!("/sail_reference/{key}/width"))
+            .unwrap()
+            .as_array()
+            .unwrap();
+        for (k, (c_cl, width)) in loading.iter().zip(widths).enumerate() {
+            let strip = strips.next().unwrap();
+            assert_same(
+                &format!("{key}[{k}] width"),
+                strip.width_m,
+                width.as_f64().unwrap(),
+                1e-9,
+                1.0,
+            );
+            let (ours, want) = (strip.c_cl_m, c_cl.as_f64().unwrap());
+            assert!(
+                rel(ours, want) < 0.01,
+                "{key}[{k}]: c·cl {ours} vs AVL {want}"
+            );
+        }
+    }
+    assert!(strips.next().is_none());
+
+    let trimmed = s
+        .trim_pitch(&condition(&s, 4.0), s.control_index(ELEVATOR).unwrap())
+        .unwrap();
+    let base = "/sail_reference/trim_alpha4_Cm0";
+    check_avl(
+        &avl,
+        "trim",
+        &format!("{base}/elevator_deg"),
+        trimmed.condition.controls_rad[0].to_degrees(),
+        0.01,
+    );
+    check_avl(
+        &avl,
+        "trim",
+        &format!("{base}/CL"),
+        trimmed.coefficients().cl,
+        0.01,
+    );
+    check_avl(
+        &avl,
+        "trim",
+        &format!("{base}/CDi_trefftz"),
+        trimmed.coefficients().cdi,
+        0.01,
+    );
+    check_avl(
+        &avl,
+        "trim",
+        &format!("{base}/e"),
+        trimmed.span_efficiency.unwrap(),
+        0.01,
     );
 }

@@ -29,9 +29,21 @@ pub struct Panel {
 }
 
 impl Panel {
-    /// Midpoint of the bound vortex, where its Kutta–Joukowski force acts.
+    /// Midpoint of the bound vortex.
     pub fn bound_midpoint(&self) -> Vec3 {
         (self.bound_a + self.bound_b) * 0.5
+    }
+
+    /// Where the bound vortex's Kutta–Joukowski force acts: the point of it at
+    /// the control point's spanwise station (y–z projection), as AVL's vortex
+    /// point. With cosine spanwise spacing that station is not mid-strip, and
+    /// taking the velocity there keeps the near-field forces consistent with
+    /// the flow-tangency and Trefftz stations.
+    pub fn force_point(&self) -> Vec3 {
+        let d = self.bound_b - self.bound_a;
+        let r = self.control_point - self.bound_a;
+        let f = (r.y * d.y + r.z * d.z) / (d.y * d.y + d.z * d.z);
+        self.bound_a.lerp(self.bound_b, f)
     }
 }
 
@@ -110,10 +122,14 @@ impl Lattice {
             reference: geometry.reference,
         };
         for (index, surface) in geometry.surfaces.iter().enumerate() {
-            lattice.add_surface(surface, index, false);
+            let counts = strip_counts(surface);
+            lattice.add_surface(surface, index, false, &counts);
             if let Some(y0) = surface.mirror_y_m {
-                let mirrored = mirror(surface, y0);
-                lattice.add_surface(&mirrored, index, true);
+                // The mirror's sections run in reverse order: it takes the
+                // original's shares reversed, so that a tie in the sharing
+                // falls on the mirror-image segment.
+                let reversed: Vec<usize> = counts.iter().rev().copied().collect();
+                lattice.add_surface(&mirror(surface, y0), index, true, &reversed);
             }
         }
         Ok(lattice)
@@ -128,15 +144,10 @@ impl Lattice {
         self.control_normal[panel * self.controls.len() + control]
     }
 
-    fn add_surface(&mut self, surface: &Surface, source: usize, mirrored: bool) {
+    /// Adds `surface` with `counts[k]` strips between its sections `k` and `k + 1`.
+    fn add_surface(&mut self, surface: &Surface, source: usize, mirrored: bool, counts: &[usize]) {
         let first_strip = self.strips.len();
         let surface_index = self.surfaces.len();
-        let spans: Vec<f64> = surface
-            .sections
-            .windows(2)
-            .map(|w| spanwise_yz(w[0].leading_edge_m, w[1].leading_edge_m).norm())
-            .collect();
-        let counts = share_strips(surface.spanwise_panels, &spans);
         let chord_stations =
             chordwise_stations(surface.chordwise_spacing, surface.chordwise_panels);
         for (k, pair) in surface.sections.windows(2).enumerate() {
@@ -351,6 +362,16 @@ fn chordwise_stations(spacing: Spacing, n: usize) -> Vec<ChordStation> {
         .collect()
 }
 
+/// The strips of each segment of `surface`, shared by span.
+fn strip_counts(surface: &Surface) -> Vec<usize> {
+    let spans: Vec<f64> = surface
+        .sections
+        .windows(2)
+        .map(|w| spanwise_yz(w[0].leading_edge_m, w[1].leading_edge_m).norm())
+        .collect();
+    share_strips(surface.spanwise_panels, &spans)
+}
+
 /// Shares `total` strips among segments in proportion to their span, at least one each.
 fn share_strips(total: usize, spans: &[f64]) -> Vec<usize> {
     let sum: f64 = spans.iter().sum();
@@ -400,8 +421,16 @@ fn mirror(surface: &Surface, y0: f64) -> Surface {
             m
         })
         .collect();
+    // Reversing the sections reverses each segment's spacing parameter: a
+    // spacing bunched at one end must bunch at the other to stay an image.
+    let spanwise_spacing = match surface.spanwise_spacing {
+        Spacing::Sine => Spacing::NegativeSine,
+        Spacing::NegativeSine => Spacing::Sine,
+        s => s,
+    };
     Surface {
         sections,
+        spanwise_spacing,
         mirror_y_m: None,
         ..surface.clone()
     }

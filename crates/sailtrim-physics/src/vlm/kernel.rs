@@ -8,7 +8,7 @@ const FOUR_PI: f64 = 4.0 * std::f64::consts::PI;
 /// Points closer to a vortex line than this fraction of the bound segment's
 /// length are taken to lie on it: the line induces nothing there (its own
 /// bound vortex at a bound midpoint, a colinear neighbour, a point on a leg).
-const ON_LINE: f64 = 1e-9;
+pub(crate) const ON_LINE: f64 = 1e-9;
 
 /// Velocity at `p` induced by a unit horseshoe vortex: bound segment from `a`
 /// to `b`, legs from `a` and `b` to +∞ along +x (the leg at `a` pointing

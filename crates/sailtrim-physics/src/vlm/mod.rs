@@ -18,6 +18,7 @@
 
 mod evaluate;
 pub mod kernel;
+mod rows;
 mod system;
 
 pub use evaluate::{AeroResult, Coefficients, Derivatives, Sensitivity, StripLoad};

@@ -12,7 +12,8 @@ use faer::Mat;
 use faer::prelude::Solve;
 
 use super::VlmError;
-use super::kernel::{horseshoe, horseshoe_cored, trefftz_vortex};
+use super::kernel::trefftz_vortex;
+use super::rows::{Horseshoes, Row, dot};
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 
@@ -30,7 +31,7 @@ pub struct VlmSystem {
     pub(crate) gamma: Vec<f64>,
     /// Induced velocity at each bound midpoint for each unit solution, same layout.
     pub(crate) induced: Vec<Vec3>,
-    /// Bound-vortex midpoints and vectors (b − a), per panel.
+    /// Bound-vortex force points ([`Panel::force_point`](crate::geometry::mesh::Panel::force_point)) and vectors (b − a), per panel.
     pub(crate) midpoints: Vec<Vec3>,
     pub(crate) bound_vectors: Vec<Vec3>,
     /// Trefftz-plane normal wash at strip `s` per unit circulation of strip `t`, `[s * S + t]`.
@@ -64,6 +65,7 @@ impl VlmSystem {
         times.assembly_s = clock.elapsed().as_secs_f64();
 
         let clock = std::time::Instant::now();
+        // `aic` holds Aᵀ; its LU solves A·Γ = b by a transposed solve.
         let lu = aic.partial_piv_lu();
         check_pivots(lu.U().diagonal().column_vector().iter().copied())?;
         times.factorization_s = clock.elapsed().as_secs_f64();
@@ -71,7 +73,7 @@ impl VlmSystem {
         let clock = std::time::Instant::now();
         let rotation_center = lattice.reference.point_m;
         let mut rhs = unit_right_hand_sides(&lattice, rotation_center);
-        lu.solve_in_place(rhs.as_mut());
+        lu.solve_transpose_in_place(rhs.as_mut());
         let n = lattice.panel_count();
         let units = rhs.ncols();
         let mut gamma = vec![0.0; units * n];
@@ -86,7 +88,7 @@ impl VlmSystem {
         times.unit_solves_s = clock.elapsed().as_secs_f64();
 
         let clock = std::time::Instant::now();
-        let midpoints: Vec<Vec3> = lattice.panels.iter().map(|p| p.bound_midpoint()).collect();
+        let midpoints: Vec<Vec3> = lattice.panels.iter().map(|p| p.force_point()).collect();
         let bound_vectors: Vec<Vec3> = lattice
             .panels
             .iter()
@@ -129,28 +131,9 @@ impl VlmSystem {
 /// surface (and its mirror image) no core is used.
 pub(crate) const CORE_PER_STRIP_WIDTH: f64 = 2.0;
 
-/// Core radius for the influence of panel `j` on a point of surface
-/// component `component_i`.
-fn core(lattice: &Lattice, component_i: usize, j: usize) -> f64 {
-    let strip = &lattice.strips[lattice.panels[j].strip];
-    if lattice.surfaces[strip.surface].source == component_i {
-        0.0
-    } else {
-        CORE_PER_STRIP_WIDTH * strip.width_m
-    }
-}
-
-/// Geometry surface (component) of each panel.
-fn components(lattice: &Lattice) -> Vec<usize> {
-    lattice
-        .panels
-        .iter()
-        .map(|p| lattice.surfaces[lattice.strips[p.strip].surface].source)
-        .collect()
-}
-
-/// `A[i][j]`: normal velocity at control point `i` induced by unit horseshoe
-/// `j`, at Mach 0. Public so that benches can time the assembly alone.
+/// The transposed influence matrix `Aᵀ`, at Mach 0, where `A[i][j]` is the
+/// normal velocity at control point `i` induced by unit horseshoe `j`.
+/// Public so that benches can time the assembly alone.
 pub fn assemble_influence_matrix(lattice: &Lattice) -> Mat<f64> {
     influence_matrix(lattice, 1.0)
 }
@@ -158,16 +141,30 @@ pub fn assemble_influence_matrix(lattice: &Lattice) -> Mat<f64> {
 fn influence_matrix(lattice: &Lattice, inv_beta: f64) -> Mat<f64> {
     let panels = &lattice.panels;
     let n = panels.len();
-    let comp = components(lattice);
-    Mat::from_fn(n, n, |i, j| {
-        let (pi, pj) = (&panels[i], &panels[j]);
-        let core = if comp[i] == comp[j] {
-            0.0
-        } else {
-            core(lattice, comp[i], j)
-        };
-        horseshoe_cored(pi.control_point, pj.bound_a, pj.bound_b, inv_beta, core).dot(pi.normal)
-    })
+    let horseshoes = Horseshoes::new(lattice, inv_beta, CORE_PER_STRIP_WIDTH);
+    let own = component_indices(&horseshoes, n);
+    // Row i of A (the normal wash at control point i) is column i of Aᵀ,
+    // contiguous in faer's column-major storage: the system keeps Aᵀ.
+    let mut at = Mat::<f64>::zeros(n, n);
+    let mut row = Row::new(n);
+    for (i, p) in panels.iter().enumerate() {
+        horseshoes.row(p.control_point, own[i], &mut row);
+        let nrm = p.normal;
+        let col = at.col_mut(i);
+        for (j, a) in col.iter_mut().enumerate() {
+            *a = row.u[j] * nrm.x + row.v[j] * nrm.y + row.w[j] * nrm.z;
+        }
+    }
+    at
+}
+
+/// The component (index into `Horseshoes::components`) of every panel.
+fn component_indices(horseshoes: &Horseshoes, n: usize) -> Vec<usize> {
+    let mut own = vec![0; n];
+    for (c, r) in horseshoes.components.iter().enumerate() {
+        own[r.clone()].iter_mut().for_each(|o| *o = c);
+    }
+    own
 }
 
 /// Rejects a factorization with a zero or vanishing pivot.
@@ -224,37 +221,15 @@ fn induced_at_midpoints(
     inv_beta: f64,
 ) -> Vec<Vec3> {
     let n = midpoints.len();
-    // Unit circulations panel-major, so the inner loop reads them contiguously.
-    let mut by_panel = vec![0.0; units * n];
-    for k in 0..units {
-        for j in 0..n {
-            by_panel[j * units + k] = gamma[k * n + j];
-        }
-    }
+    let horseshoes = Horseshoes::new(lattice, inv_beta, CORE_PER_STRIP_WIDTH);
+    let own = component_indices(&horseshoes, n);
     let mut induced = vec![Vec3::ZERO; units * n];
-    let mut acc = vec![Vec3::ZERO; units];
-    let comp = components(lattice);
+    let mut row = Row::new(n);
     for (i, &m) in midpoints.iter().enumerate() {
-        acc.iter_mut().for_each(|a| *a = Vec3::ZERO);
-        for (j, pj) in lattice.panels.iter().enumerate() {
-            let w = if comp[i] == comp[j] {
-                horseshoe(m, pj.bound_a, pj.bound_b, inv_beta)
-            } else {
-                horseshoe_cored(
-                    m,
-                    pj.bound_a,
-                    pj.bound_b,
-                    inv_beta,
-                    core(lattice, comp[i], j),
-                )
-            };
-            let g = &by_panel[j * units..(j + 1) * units];
-            for (a, &gk) in acc.iter_mut().zip(g) {
-                *a += w * gk;
-            }
-        }
-        for (k, a) in acc.iter().enumerate() {
-            induced[k * n + i] = *a;
+        horseshoes.row(m, own[i], &mut row);
+        for k in 0..units {
+            let g = &gamma[k * n..(k + 1) * n];
+            induced[k * n + i] = Vec3::new(dot(&row.u, g), dot(&row.v, g), dot(&row.w, g));
         }
     }
     induced

@@ -1,0 +1,195 @@
+//! The sail's aerodynamics as the equilibrium sees them: loads in geometry
+//! axes per unit dynamic pressure at an (α, β, δe), about the centre of mass,
+//! from the vortex lattice or from a caller's table of derivatives.
+//!
+//! α and β are those of the lattice (AVL's conventions, geometry axes): α > 0
+//! gives positive lift along the wing normal +z for a positively cambered
+//! wing.
+
+use crate::geometry::mesh::Lattice;
+use crate::vector::Vec3;
+use crate::vlm::{Condition, VlmError, VlmSystem};
+
+/// Loads at one flow state, per unit dynamic pressure.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroLoads {
+    /// Total force / q, m², geometry axes.
+    pub force_per_q_m2: Vec3,
+    /// Moment about the centre of mass / q, m³, geometry axes.
+    pub moment_cm_per_q_m3: Vec3,
+    pub cl: f64,
+    pub cd: f64,
+    pub cy: f64,
+    /// Largest section lift coefficient (the VLM's strips; the derivative
+    /// model has none and reports CL).
+    pub max_section_cl: f64,
+}
+
+/// A caller's aerodynamic model: thesis eqs 4.19–4.26 with the elevator
+/// drag even in δe (§9). Coefficients follow the VLM's conventions (CL
+/// normal to the flow in the x–z plane, CD along it, CY along +y; Cl, Cm, Cn
+/// body axes x forward, z down) with moments **about the centre of mass**.
+/// Angles in radians.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DerivativeModel {
+    pub area_m2: f64,
+    pub chord_m: f64,
+    pub span_m: f64,
+    pub cl0: f64,
+    pub cl_alpha: f64,
+    pub cl_de: f64,
+    pub cd0: f64,
+    /// Induced-drag factor: CD ∋ k·CL².
+    pub k: f64,
+    /// Elevator drag: CD ∋ cd_de2·δe².
+    pub cd_de2: f64,
+    pub cy_beta: f64,
+    pub cy_de: f64,
+    pub roll0: f64,
+    pub roll_alpha: f64,
+    pub roll_beta: f64,
+    pub roll_de: f64,
+    pub pitch0: f64,
+    pub pitch_alpha: f64,
+    pub pitch_beta: f64,
+    pub pitch_de: f64,
+    pub yaw0: f64,
+    pub yaw_alpha: f64,
+    pub yaw_beta: f64,
+    pub yaw_de: f64,
+}
+
+/// The vortex lattice with the elevator and the centre of mass picked out.
+#[derive(Debug, Clone)]
+pub struct LatticeAero {
+    pub system: VlmSystem,
+    /// Index of the control that the equilibrium moves (the elevator).
+    pub elevator: Option<usize>,
+    /// Fixed deflections of every control (the elevator's entry is replaced).
+    pub fixed_controls_rad: Vec<f64>,
+    /// Centre of mass, geometry axes, m.
+    pub center_of_mass_m: Vec3,
+}
+
+/// Which aerodynamics the equilibrium uses.
+#[derive(Debug, Clone)]
+pub enum SailAero {
+    Lattice(Box<LatticeAero>),
+    Derivatives(DerivativeModel),
+}
+
+impl SailAero {
+    /// Reference area, chord, span.
+    pub fn reference(&self) -> (f64, f64, f64) {
+        match self {
+            SailAero::Lattice(l) => {
+                let r = &l.system.lattice().reference;
+                (r.area_m2, r.chord_m, r.span_m)
+            }
+            SailAero::Derivatives(d) => (d.area_m2, d.chord_m, d.span_m),
+        }
+    }
+
+    pub fn has_elevator(&self) -> bool {
+        match self {
+            SailAero::Lattice(l) => l.elevator.is_some(),
+            SailAero::Derivatives(d) => d.cl_de != 0.0 || d.pitch_de != 0.0,
+        }
+    }
+
+    pub fn lattice(&self) -> Option<&Lattice> {
+        match self {
+            SailAero::Lattice(l) => Some(l.system.lattice()),
+            SailAero::Derivatives(_) => None,
+        }
+    }
+
+    /// Loads at (α, β, δe).
+    pub fn loads(
+        &self,
+        alpha_rad: f64,
+        beta_rad: f64,
+        elevator_rad: f64,
+    ) -> Result<AeroLoads, VlmError> {
+        match self {
+            SailAero::Lattice(l) => l.loads(alpha_rad, beta_rad, elevator_rad),
+            SailAero::Derivatives(d) => Ok(d.loads(alpha_rad, beta_rad, elevator_rad)),
+        }
+    }
+}
+
+impl LatticeAero {
+    pub fn condition(&self, alpha_rad: f64, beta_rad: f64, elevator_rad: f64) -> Condition {
+        let mut controls = self.fixed_controls_rad.clone();
+        if let Some(e) = self.elevator {
+            controls[e] = elevator_rad;
+        }
+        Condition {
+            alpha_rad,
+            beta_rad,
+            controls_rad: controls,
+            ..Condition::default()
+        }
+    }
+
+    fn loads(
+        &self,
+        alpha_rad: f64,
+        beta_rad: f64,
+        elevator_rad: f64,
+    ) -> Result<AeroLoads, VlmError> {
+        let r = self
+            .system
+            .evaluate(&self.condition(alpha_rad, beta_rad, elevator_rad))?;
+        let reference = self.system.lattice().reference.point_m;
+        let l = &r.loads;
+        // Move the moment from the lattice reference point to the CM.
+        let moment =
+            l.moment_per_q_m3 + (reference - self.center_of_mass_m).cross(l.applied_force_per_q_m2);
+        let max_section_cl = r
+            .strips
+            .iter()
+            .map(|s| s.cl)
+            .fold(f64::NEG_INFINITY, f64::max);
+        Ok(AeroLoads {
+            force_per_q_m2: l.force_per_q_m2,
+            moment_cm_per_q_m3: moment,
+            cl: l.coefficients.cl,
+            cd: l.coefficients.cd,
+            cy: l.coefficients.cy,
+            max_section_cl,
+        })
+    }
+}
+
+impl DerivativeModel {
+    fn loads(&self, a: f64, b: f64, de: f64) -> AeroLoads {
+        let cl = self.cl0 + self.cl_alpha * a + self.cl_de * de;
+        let cd = self.cd0 + self.k * cl * cl + self.cd_de2 * de * de;
+        let cy = self.cy_beta * b + self.cy_de * de;
+        let roll = self.roll0 + self.roll_alpha * a + self.roll_beta * b + self.roll_de * de;
+        let pitch = self.pitch0 + self.pitch_alpha * a + self.pitch_beta * b + self.pitch_de * de;
+        let yaw = self.yaw0 + self.yaw_alpha * a + self.yaw_beta * b + self.yaw_de * de;
+        let (sa, ca) = a.sin_cos();
+        let (sb, cb) = b.sin_cos();
+        let v = Vec3::new(ca * cb, -sb, sa * cb);
+        let lift = Vec3::new(-sa, 0.0, ca);
+        // CY is the whole y-force: the side term makes up what drag adds along y.
+        let side = cy + cd * sb;
+        let s = self.area_m2;
+        let force = (lift * cl + v * cd + Vec3::Y * side) * s;
+        let moment = Vec3::new(
+            -roll * self.span_m,
+            pitch * self.chord_m,
+            -yaw * self.span_m,
+        ) * s;
+        AeroLoads {
+            force_per_q_m2: force,
+            moment_cm_per_q_m3: moment,
+            cl,
+            cd,
+            cy,
+            max_section_cl: cl,
+        }
+    }
+}

@@ -1,0 +1,481 @@
+//! Damped Newton on the scaled equilibrium equations: a starting point from
+//! the chapter-3 closed forms, a finite-difference Jacobian, a backtracking
+//! line search, and continuation in the control when a direct solve fails.
+
+use std::time::Instant;
+
+use faer::Mat;
+use faer::prelude::Solve;
+
+use super::state::KM;
+use super::{ControlMode, Equilibrium, EquilibriumError, Flags, Problem, State};
+use crate::atmosphere::{MAX_ALTITUDE_M, us76};
+use crate::frames::{attitude, geometry_to_body, wind_frame};
+use crate::vector::Vec3;
+
+/// Caps on the solve; blocking work cannot be cancelled from outside, so
+/// the deadline is checked between iterations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverOptions {
+    pub max_iterations: usize,
+    /// Largest scaled residual accepted.
+    pub tolerance: f64,
+    pub deadline: Option<Instant>,
+    /// Steps of continuation in the control if a direct solve fails (0: none).
+    pub continuation_steps: usize,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        SolverOptions {
+            max_iterations: 60,
+            tolerance: 1e-9,
+            deadline: None,
+            continuation_steps: 4,
+        }
+    }
+}
+
+/// Why the solver stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StopReason {
+    Converged,
+    MaxIterations,
+    /// The line search found no step that lowers the residual.
+    Stalled,
+    /// The iterate left the domain (non-finite or outside the atmosphere) and could not be brought back.
+    Diverged,
+    DeadlineExceeded,
+}
+
+impl std::fmt::Display for StopReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            StopReason::Converged => "converged",
+            StopReason::MaxIterations => "max_iterations",
+            StopReason::Stalled => "stalled",
+            StopReason::Diverged => "diverged",
+            StopReason::DeadlineExceeded => "deadline_exceeded",
+        })
+    }
+}
+
+/// How the solve went.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolverReport {
+    pub converged: bool,
+    pub iterations: usize,
+    /// Largest scaled residual at the answer.
+    pub residual_norm: f64,
+    pub reason: StopReason,
+    /// Continuation steps used (0: the direct solve converged).
+    pub continuation_steps: usize,
+    /// Residual evaluations (each one aerodynamic evaluation).
+    pub evaluations: usize,
+}
+
+fn max_abs(r: &[f64; 11]) -> f64 {
+    r.iter().fold(0.0, |m, v| m.max(v.abs()))
+}
+
+fn norm2(r: &[f64; 11]) -> f64 {
+    r.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+struct Outcome {
+    x: [f64; 11],
+    state: Option<State>,
+    iterations: usize,
+    reason: StopReason,
+    residual_norm: f64,
+    residuals: [f64; 11],
+}
+
+pub(super) fn solve(
+    problem: &Problem,
+    options: &SolverOptions,
+) -> Result<Equilibrium, EquilibriumError> {
+    let mass = problem.balloon_mass_kg()?;
+    let mut evaluations = 0;
+    let x0 = start(problem, mass, &mut evaluations)?;
+    let mut out = newton(problem, mass, x0, options, &mut evaluations);
+    let mut steps_used = 0;
+    if out.reason != StopReason::Converged
+        && out.reason != StopReason::DeadlineExceeded
+        && options.continuation_steps > 0
+    {
+        // Continuation: approach the commanded control from a gentle one.
+        let target = problem.control;
+        let n = options.continuation_steps;
+        let mut x = x0;
+        let mut failed = None;
+        for k in 1..=n {
+            let s = k as f64 / n as f64;
+            let mut p = problem.clone();
+            p.control = match target {
+                ControlMode::Alpha(a) => ControlMode::Alpha(a * s),
+                ControlMode::LiftCoefficient(c) => ControlMode::LiftCoefficient(c * s),
+                ControlMode::Elevator(d) => ControlMode::Elevator(d * s),
+            };
+            if k == 1 {
+                match start(&p, mass, &mut evaluations) {
+                    Ok(x1) => x = x1,
+                    Err(_) => {
+                        failed = None;
+                        break;
+                    }
+                }
+            }
+            let o = newton(&p, mass, x, options, &mut evaluations);
+            steps_used = k;
+            if o.reason != StopReason::Converged {
+                failed = Some(o);
+                break;
+            }
+            x = o.x;
+            if k == n {
+                out = o;
+            }
+        }
+        if let Some(f) = failed.filter(|f| f.reason == StopReason::DeadlineExceeded) {
+            out = f;
+        }
+    }
+    if out.reason == StopReason::DeadlineExceeded {
+        return Err(EquilibriumError::DeadlineExceeded {
+            iterations: out.iterations,
+        });
+    }
+    let state = match (out.reason, out.state) {
+        (StopReason::Converged, Some(s)) => s,
+        (reason, _) => {
+            return Err(EquilibriumError::NotConverged {
+                reason,
+                iterations: out.iterations,
+                residual_norm: out.residual_norm,
+                residuals: out.residuals.to_vec(),
+            });
+        }
+    };
+    let t_u = state.tension_on_balloon_n.z;
+    if t_u >= 0.0 {
+        return Err(EquilibriumError::SlackTether {
+            vertical_pull_n: -t_u,
+        });
+    }
+    if state.sail_altitude_m >= state.balloon_altitude_m {
+        return Err(EquilibriumError::SailAboveBalloon);
+    }
+    let sail = &problem.sail;
+    let flags = Flags {
+        stall: state.loads.cl.abs() > sail.cl_max,
+        section_stall: state.loads.max_section_cl > sail.section_cl_max,
+        elevator_saturated: state.elevator_rad.abs() > sail.elevator_limit_rad,
+        outside_wind_table: !state.wind_in_range,
+    };
+    Ok(Equilibrium {
+        state,
+        balloon_mass_kg: mass,
+        flags,
+        solver: SolverReport {
+            converged: true,
+            iterations: out.iterations,
+            residual_norm: out.residual_norm,
+            reason: StopReason::Converged,
+            continuation_steps: steps_used,
+            evaluations,
+        },
+    })
+}
+
+/// Altitude where the balloon floats carrying `load_n` downwards.
+fn float_altitude(problem: &Problem, mass: f64, load_n: f64) -> Result<f64, EquilibriumError> {
+    let g = &problem.gravity;
+    let net = |h: f64| -> Result<f64, EquilibriumError> {
+        Ok(
+            (us76(h)?.density_kg_m3 * problem.balloon.volume_m3 - mass) * g.gravity_mps2(h)
+                - load_n,
+        )
+    };
+    let (mut lo, mut hi) = (problem.tether_length_m.min(MAX_ALTITUDE_M), MAX_ALTITUDE_M);
+    if net(lo)? < 0.0 {
+        return Err(EquilibriumError::NoFloat(format!(
+            "it sinks even at {lo:.0} m, where the sail would touch the ground"
+        )));
+    }
+    if net(hi)? > 0.0 {
+        return Err(EquilibriumError::NoFloat(
+            "it would rise above 86 km, the top of the standard atmosphere".into(),
+        ));
+    }
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if net(mid)? > 0.0 { lo = mid } else { hi = mid }
+    }
+    Ok(0.5 * (lo + hi))
+}
+
+/// The starting point: balloon at its float altitude with the sail's weight,
+/// sail straight below, α and δe from the lattice, θx and the tension from
+/// the chapter-3 closed form, drift from the balloon's drag.
+fn start(
+    problem: &Problem,
+    mass: f64,
+    evaluations: &mut usize,
+) -> Result<[f64; 11], EquilibriumError> {
+    let sail = &problem.sail;
+    let g = &problem.gravity;
+    let arm_g = sail.tether_point_m - sail.center_of_mass_m;
+    let hang = arm_g.norm();
+    let aero = |a: f64, b: f64, d: f64, n: &mut usize| {
+        *n += 1;
+        problem
+            .aero
+            .loads(a, b, d)
+            .map_err(|e| EquilibriumError::Aero(e.to_string()))
+    };
+    // Pitching moment about the tether point (weight hangs along the span, so
+    // this is nearly the whole pitch balance of a hanging sail).
+    let pitch_t =
+        |l: &super::AeroLoads| l.moment_cm_per_q_m3.y + (-arm_g).cross(l.force_per_q_m2).y;
+    let (alpha, de) = {
+        let h = 0.02;
+        match problem.control {
+            ControlMode::Alpha(a) => (a, trim_elevator(problem, a, &pitch_t, evaluations)?),
+            ControlMode::LiftCoefficient(c) => {
+                let mut a = 0.0;
+                let mut d = 0.0;
+                for _ in 0..3 {
+                    let l0 = aero(a, 0.0, d, evaluations)?;
+                    let l1 = aero(a + h, 0.0, d, evaluations)?;
+                    let slope = (l1.cl - l0.cl) / h;
+                    if slope.abs() > 1e-9 {
+                        a += (c - l0.cl) / slope;
+                    }
+                    a = a.clamp(-0.5, 0.5);
+                    d = trim_elevator(problem, a, &pitch_t, evaluations)?;
+                }
+                (a, d)
+            }
+            ControlMode::Elevator(d) => {
+                let m0 = pitch_t(&aero(0.0, 0.0, d, evaluations)?);
+                let m1 = pitch_t(&aero(h, 0.0, d, evaluations)?);
+                let slope = (m1 - m0) / h;
+                let a = if slope.abs() > 1e-12 {
+                    (-m0 / slope).clamp(-0.3, 0.3)
+                } else {
+                    0.05
+                };
+                (a, d)
+            }
+        }
+    };
+    let weight0 = sail.mass_kg * g.gravity_mps2(problem.tether_length_m.max(0.0));
+    let mut h_b = float_altitude(problem, mass, weight0)?;
+    let mut drift = [0.0, 0.0];
+    let mut x = [0.0; 11];
+    for _ in 0..3 {
+        let h_s = (h_b - problem.tether_length_m - hang).max(0.0);
+        let wb = problem.wind.at(h_b).velocity_mps;
+        let ws = problem.wind.at(h_s).velocity_mps;
+        let va = [wb[0] + drift[0] - ws[0], wb[1] + drift[1] - ws[1]];
+        let speed = va[0].hypot(va[1]);
+        if speed < 1e-6 {
+            return Err(EquilibriumError::Aero(
+                "the sail does not move through its air: no wind difference between sail and balloon".into(),
+            ));
+        }
+        let air = us76(h_s)?;
+        let q = 0.5 * air.density_kg_m3 * speed * speed;
+        let loads = aero(alpha, 0.0, de, evaluations)?;
+        let weight = sail.mass_kg * g.gravity_mps2(h_s);
+        let lift = loads.cl * q * problem.aero.reference().0;
+        let ratio = lift_arm_ratio(problem, &loads);
+        let theta_x = -(ratio * lift / weight).clamp(-0.95, 0.95).asin();
+        let theta_y = -alpha;
+        let e_f = wind_frame(va).mul(&attitude(theta_x, theta_y, 0.0));
+        let force_e = e_f.apply(geometry_to_body(loads.force_per_q_m2) * q);
+        let mut t = Vec3::new(0.0, 0.0, -weight) + force_e;
+        if t.z > -0.05 * weight {
+            t.z = -0.05 * weight;
+        }
+        let radius = (3.0 * problem.balloon.volume_m3 / (4.0 * std::f64::consts::PI)).cbrt();
+        let k = 0.5
+            * std::f64::consts::PI
+            * problem.balloon.drag_coefficient
+            * us76(h_b)?.density_kg_m3
+            * radius
+            * radius;
+        let th = t.x.hypot(t.y);
+        drift = if th > 0.0 {
+            let v = th / (k * th).sqrt();
+            [t.x / th * v, t.y / th * v]
+        } else {
+            [0.0, 0.0]
+        };
+        h_b = float_altitude(problem, mass, -t.z)?;
+        let h_s = h_b - problem.tether_length_m * (-t.z) / t.norm() - hang;
+        x = problem.scale(&[
+            theta_x, theta_y, 0.0, de, h_s, t.x, t.y, t.z, drift[0], drift[1], h_b,
+        ]);
+    }
+    Ok(x)
+}
+
+/// Elevator that zeroes the pitching moment about the tether point at α.
+fn trim_elevator(
+    problem: &Problem,
+    alpha: f64,
+    pitch_t: &dyn Fn(&super::AeroLoads) -> f64,
+    evaluations: &mut usize,
+) -> Result<f64, EquilibriumError> {
+    if !problem.aero.has_elevator() {
+        return Ok(0.0);
+    }
+    let h = 0.02;
+    *evaluations += 2;
+    let l0 = problem
+        .aero
+        .loads(alpha, 0.0, 0.0)
+        .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
+    let l1 = problem
+        .aero
+        .loads(alpha, 0.0, h)
+        .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
+    let slope = (pitch_t(&l1) - pitch_t(&l0)) / h;
+    Ok(if slope.abs() > 1e-12 {
+        (-pitch_t(&l0) / slope).clamp(-0.4, 0.4)
+    } else {
+        0.0
+    })
+}
+
+/// y_l / y_cm: spanwise distance from the tether point to the centre of lift
+/// over that to the centre of mass.
+pub(crate) fn lift_arm_ratio(problem: &Problem, _loads: &super::AeroLoads) -> f64 {
+    let sail = &problem.sail;
+    let y_cm = (sail.center_of_mass_m.y - sail.tether_point_m.y)
+        .abs()
+        .max(1e-6);
+    let y_l = match problem.aero.lattice() {
+        Some(l) => {
+            // Centre of area of the lattice as the centre of lift estimate.
+            let (num, den) = l.strips.iter().fold((0.0, 0.0), |(n, d), s| {
+                (
+                    n + s.area_m2 * (s.quarter_chord_m().y - sail.tether_point_m.y).abs(),
+                    d + s.area_m2,
+                )
+            });
+            num / den
+        }
+        None => 0.5 * problem.aero.reference().2,
+    };
+    y_l / y_cm
+}
+
+fn newton(
+    problem: &Problem,
+    mass: f64,
+    x0: [f64; 11],
+    options: &SolverOptions,
+    evaluations: &mut usize,
+) -> Outcome {
+    let mut x = x0;
+    let eval = |x: &[f64; 11], n: &mut usize| {
+        *n += 1;
+        problem.evaluate(x, mass)
+    };
+    let mut state = match eval(&x, evaluations) {
+        Ok(s) => s,
+        Err(_) => {
+            return Outcome {
+                x,
+                state: None,
+                iterations: 0,
+                reason: StopReason::Diverged,
+                residual_norm: f64::INFINITY,
+                residuals: [f64::NAN; 11],
+            };
+        }
+    };
+    let mut iterations = 0;
+    loop {
+        let r = state.residuals;
+        let rmax = max_abs(&r);
+        let stop = |reason, state: Option<State>, x: [f64; 11], iterations| Outcome {
+            x,
+            state,
+            iterations,
+            reason,
+            residual_norm: rmax,
+            residuals: r,
+        };
+        if rmax <= options.tolerance {
+            return stop(StopReason::Converged, Some(state), x, iterations);
+        }
+        if iterations >= options.max_iterations {
+            return stop(StopReason::MaxIterations, None, x, iterations);
+        }
+        if options.deadline.is_some_and(|d| Instant::now() >= d) {
+            return stop(StopReason::DeadlineExceeded, None, x, iterations);
+        }
+        iterations += 1;
+        // Forward-difference Jacobian of the scaled system.
+        let mut jac = Mat::<f64>::zeros(11, 11);
+        for j in 0..11 {
+            let h = 1e-7 * x[j].abs().max(1.0);
+            let mut xp = x;
+            xp[j] += h;
+            let rp = match eval(&xp, evaluations) {
+                Ok(s) => s.residuals,
+                Err(_) => {
+                    xp[j] = x[j] - h;
+                    match eval(&xp, evaluations) {
+                        Ok(s) => s.residuals.map(|v| -v),
+                        Err(_) => return stop(StopReason::Diverged, None, x, iterations),
+                    }
+                }
+            };
+            let sign_adjusted = xp[j] > x[j];
+            for i in 0..11 {
+                jac[(i, j)] = if sign_adjusted {
+                    (rp[i] - r[i]) / h
+                } else {
+                    (rp[i] + r[i]) / h
+                };
+            }
+        }
+        let mut dx = Mat::<f64>::from_fn(11, 1, |i, _| -r[i]);
+        jac.partial_piv_lu().solve_in_place(dx.as_mut());
+        let mut step: [f64; 11] = std::array::from_fn(|i| dx[(i, 0)]);
+        if step.iter().any(|s| !s.is_finite()) {
+            return stop(StopReason::Stalled, None, x, iterations);
+        }
+        // Keep one step within half a radian of attitude and 5 km of altitude.
+        let limit = (0..4)
+            .map(|i| step[i].abs() / 0.5)
+            .chain([step[4].abs() * KM / 5000.0, step[10].abs() * KM / 5000.0])
+            .fold(1.0f64, f64::max);
+        step.iter_mut().for_each(|s| *s /= limit);
+        let base = norm2(&r);
+        let mut lambda = 1.0;
+        let mut accepted = None;
+        while lambda > 1.0 / 4096.0 {
+            let trial: [f64; 11] = std::array::from_fn(|i| x[i] + lambda * step[i]);
+            if let Ok(s) = eval(&trial, evaluations)
+                && norm2(&s.residuals) <= (1.0 - 1e-4 * lambda) * base
+            {
+                accepted = Some((trial, s));
+                break;
+            }
+            lambda *= 0.5;
+        }
+        match accepted {
+            Some((xn, s)) => {
+                x = xn;
+                state = s;
+            }
+            None => return stop(StopReason::Stalled, None, x, iterations),
+        }
+    }
+}

@@ -1,0 +1,177 @@
+//! Static stability of a converged equilibrium.
+//!
+//! Two margins are reported:
+//! - the closed-form, tether-corrected margin of physics.md §8 (the corrected
+//!   thesis eq 3.23): the sail pitches as if pivoted at
+//!   `x_eff = (1 − y_l/y_cm)·x_T + (y_l/y_cm)·x_cm`, and `SM = (x_np − x_eff)/c`;
+//! - the full-model margin from the derivative of the total pitching moment
+//!   (aerodynamic + tether) about the centre of mass with respect to α.
+//!
+//! The full-model derivatives rotate the sail's attitude by a small angle
+//! while holding fixed: the tether force vector (magnitude and direction in
+//! the east–north–up frame), the sail's velocity relative to its air (so q
+//! and the flow direction in space), its altitude and the elevator. They are
+//! central differences of the same equations the solver balances.
+
+use super::{Equilibrium, EquilibriumError, Problem};
+use crate::frames::{Mat3, geometry_to_body};
+use crate::vector::Vec3;
+
+/// Stability numbers at an equilibrium.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stability {
+    /// −Cm_α(full)/CL_α, in reference chords; > 0 stable.
+    pub static_margin: f64,
+    /// (x_np − x_eff)/c of physics.md §8; > 0 stable.
+    pub closed_form_static_margin: f64,
+    /// d(total pitching moment)/dα / (q S c), per rad, total moment about the CM.
+    pub cm_alpha_per_rad: f64,
+    /// dCL/dα of the aerodynamics at the trim, per rad.
+    pub cl_alpha_per_rad: f64,
+    /// Neutral point x (geometry axes, m) of the aerodynamics alone.
+    pub neutral_point_x_m: f64,
+    /// Effective pivot x_eff (geometry axes, m).
+    pub effective_pivot_x_m: f64,
+    /// Spanwise distances from the tether point to the centre of lift and of mass, m.
+    pub lift_arm_m: f64,
+    pub mass_arm_m: f64,
+    /// Attitude stiffness K = −∂M/∂φ (N·m/rad) for small rotations φ about
+    /// the body axes (x forward along the chord, y up the span, z normal),
+    /// moments about the CM; row i is the moment component, column j the rotation axis.
+    pub stiffness_nm_per_rad: [[f64; 3]; 3],
+    /// Eigenvalues of K as (real, imaginary), N·m/rad.
+    pub stiffness_eigenvalues: Vec<[f64; 2]>,
+    /// All eigenvalues with positive real part: statically stable in all three axes.
+    pub stable: bool,
+}
+
+/// Total moment about the CM in body axes at attitude `e_f`, the rest held.
+fn total_moment(
+    problem: &Problem,
+    eq: &Equilibrium,
+    e_f: &Mat3,
+) -> Result<(Vec3, f64), EquilibriumError> {
+    let s = &eq.state;
+    let f_e = e_f.transpose();
+    let va = Vec3::new(s.sail_air_velocity_mps[0], s.sail_air_velocity_mps[1], 0.0);
+    let air_g = geometry_to_body(-f_e.apply(va));
+    let alpha = air_g.z.atan2(air_g.x);
+    let beta = (-air_g.y / s.airspeed_mps).clamp(-1.0, 1.0).asin();
+    let loads = problem
+        .aero
+        .loads(alpha, beta, s.elevator_rad)
+        .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
+    let moment = geometry_to_body(loads.moment_cm_per_q_m3) * s.dynamic_pressure_pa;
+    let arm = geometry_to_body(problem.sail.tether_point_m - problem.sail.center_of_mass_m);
+    let tension_f = f_e.apply(s.tension_on_balloon_n);
+    Ok((moment + arm.cross(-tension_f), loads.cl))
+}
+
+/// Stability of `eq`.
+pub fn analyze(problem: &Problem, eq: &Equilibrium) -> Result<Stability, EquilibriumError> {
+    let s = &eq.state;
+    let (area, chord, _) = problem.aero.reference();
+    let qsc = s.dynamic_pressure_pa * area * chord;
+    let h = 1e-5;
+    let axes = [Mat3::rx, Mat3::ry, Mat3::rz];
+    let mut k = [[0.0; 3]; 3];
+    for (j, rot) in axes.iter().enumerate() {
+        let (mp, _) = total_moment(problem, eq, &s.body_to_enu.mul(&rot(h)))?;
+        let (mm, _) = total_moment(problem, eq, &s.body_to_enu.mul(&rot(-h)))?;
+        let d = (mp - mm) * (-0.5 / h);
+        k[0][j] = d.x;
+        k[1][j] = d.y;
+        k[2][j] = d.z;
+    }
+    // Pitch: a rotation about geometry +y (body −y) raises α by the same angle.
+    let (mp, clp) = total_moment(problem, eq, &s.body_to_enu.mul(&Mat3::ry(-h)))?;
+    let (mm, clm) = total_moment(problem, eq, &s.body_to_enu.mul(&Mat3::ry(h)))?;
+    // The pitching moment about geometry +y is −(body y).
+    let cm_alpha = -(mp.y - mm.y) / (2.0 * h) / qsc;
+    let cl_alpha = (clp - clm) / (2.0 * h);
+    let eigen = Mat3Eigen::of(&k);
+    let stable = eigen.iter().all(|e| e[0] > 0.0);
+
+    let sail = &problem.sail;
+    let lift_arm = centre_of_lift_arm(problem, eq)?;
+    let mass_arm = (sail.center_of_mass_m.y - sail.tether_point_m.y).abs();
+    let ratio = lift_arm / mass_arm;
+    let x_np = neutral_point(problem, eq, cl_alpha)?;
+    let x_eff = (1.0 - ratio) * sail.tether_point_m.x + ratio * sail.center_of_mass_m.x;
+    Ok(Stability {
+        static_margin: -cm_alpha / cl_alpha,
+        closed_form_static_margin: (x_np - x_eff) / chord,
+        cm_alpha_per_rad: cm_alpha,
+        cl_alpha_per_rad: cl_alpha,
+        neutral_point_x_m: x_np,
+        effective_pivot_x_m: x_eff,
+        lift_arm_m: lift_arm,
+        mass_arm_m: mass_arm,
+        stiffness_nm_per_rad: k,
+        stiffness_eigenvalues: eigen,
+        stable,
+    })
+}
+
+/// Neutral point of the aerodynamics alone: x where dCm/dα = 0.
+fn neutral_point(
+    problem: &Problem,
+    eq: &Equilibrium,
+    cl_alpha: f64,
+) -> Result<f64, EquilibriumError> {
+    let s = &eq.state;
+    let h = 1e-5;
+    let (area, chord, _) = problem.aero.reference();
+    let m = |a: f64| {
+        problem
+            .aero
+            .loads(a, s.beta_rad, s.elevator_rad)
+            .map(|l| l.moment_cm_per_q_m3.y / (area * chord))
+            .map_err(|e| EquilibriumError::Aero(e.to_string()))
+    };
+    let cm_alpha_cm = (m(s.alpha_rad + h)? - m(s.alpha_rad - h)?) / (2.0 * h);
+    Ok(problem.sail.center_of_mass_m.x - chord * cm_alpha_cm / cl_alpha)
+}
+
+/// Spanwise distance from the tether point to the centre of lift, m: from
+/// the strip loads of the lattice at the trim, or the mid-span of the
+/// derivative model's reference span.
+fn centre_of_lift_arm(problem: &Problem, eq: &Equilibrium) -> Result<f64, EquilibriumError> {
+    let y_t = problem.sail.tether_point_m.y;
+    match &problem.aero {
+        super::SailAero::Lattice(l) => {
+            let s = &eq.state;
+            let r = l
+                .system
+                .evaluate(&l.condition(s.alpha_rad, s.beta_rad, s.elevator_rad))
+                .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
+            let (num, den) = r.strips.iter().fold((0.0, 0.0), |(n, d), st| {
+                let lift = st.circulation_m * st.width_m;
+                (n + lift * (st.position_m.y - y_t).abs(), d + lift)
+            });
+            Ok(if den.abs() > 1e-12 {
+                num / den
+            } else {
+                0.5 * problem.aero.reference().2
+            })
+        }
+        super::SailAero::Derivatives(d) => Ok(0.5 * d.span_m),
+    }
+}
+
+/// Eigenvalues of a real 3 × 3 matrix.
+struct Mat3Eigen;
+
+impl Mat3Eigen {
+    fn of(k: &[[f64; 3]; 3]) -> Vec<[f64; 2]> {
+        let m = faer::Mat::<f64>::from_fn(3, 3, |i, j| k[i][j]);
+        match m.eigenvalues() {
+            Ok(v) => {
+                let mut e: Vec<[f64; 2]> = v.iter().map(|c| [c.re, c.im]).collect();
+                e.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                e
+            }
+            Err(_) => vec![[f64::NAN, 0.0]; 3],
+        }
+    }
+}

@@ -1,0 +1,217 @@
+//! Row kernels: the velocity that every horseshoe of the lattice induces at
+//! one point, for the influence matrix and the bound-midpoint velocities.
+//!
+//! The horseshoes are held as structure-of-arrays and the loops are written
+//! without branches (a degenerate configuration is masked by a select, not
+//! skipped), so that the compiler vectorises them; each kernel is compiled
+//! for AVX-512 and AVX2 as well as the baseline and picked at run time. The
+//! arithmetic is that of [`super::kernel`], which stays the readable reference
+//! and is checked against these rows in the tests.
+
+use multiversion::multiversion;
+
+use super::kernel::ON_LINE;
+use crate::geometry::mesh::Lattice;
+use crate::vector::Vec3;
+
+const INV_FOUR_PI: f64 = 1.0 / (4.0 * std::f64::consts::PI);
+
+/// All horseshoes of a lattice in Prandtl–Glauert coordinates (x / β).
+#[derive(Debug, Clone)]
+pub(crate) struct Horseshoes {
+    ax: Vec<f64>,
+    ay: Vec<f64>,
+    az: Vec<f64>,
+    bx: Vec<f64>,
+    by: Vec<f64>,
+    bz: Vec<f64>,
+    /// Squared bound length times ON_LINE², the on-line tolerance of each.
+    eps2: Vec<f64>,
+    /// Core radius⁴ used when the point belongs to another surface.
+    core4: Vec<f64>,
+    /// Panel ranges of the lattice's components (geometry surfaces).
+    pub(crate) components: Vec<std::ops::Range<usize>>,
+    inv_beta: f64,
+}
+
+/// Velocities (u, v, w) induced at one point by each horseshoe, per unit circulation.
+#[derive(Debug, Clone)]
+pub(crate) struct Row {
+    pub u: Vec<f64>,
+    pub v: Vec<f64>,
+    pub w: Vec<f64>,
+}
+
+impl Row {
+    pub(crate) fn new(n: usize) -> Row {
+        Row {
+            u: vec![0.0; n],
+            v: vec![0.0; n],
+            w: vec![0.0; n],
+        }
+    }
+}
+
+impl Horseshoes {
+    pub(crate) fn new(lattice: &Lattice, inv_beta: f64, core_per_width: f64) -> Horseshoes {
+        let n = lattice.panel_count();
+        let mut h = Horseshoes {
+            ax: Vec::with_capacity(n),
+            ay: Vec::with_capacity(n),
+            az: Vec::with_capacity(n),
+            bx: Vec::with_capacity(n),
+            by: Vec::with_capacity(n),
+            bz: Vec::with_capacity(n),
+            eps2: Vec::with_capacity(n),
+            core4: Vec::with_capacity(n),
+            components: Vec::new(),
+            inv_beta,
+        };
+        for p in &lattice.panels {
+            let (a, b) = (p.bound_a, p.bound_b);
+            h.ax.push(a.x * inv_beta);
+            h.ay.push(a.y);
+            h.az.push(a.z);
+            h.bx.push(b.x * inv_beta);
+            h.by.push(b.y);
+            h.bz.push(b.z);
+            let l2 = Vec3::new((b.x - a.x) * inv_beta, b.y - a.y, b.z - a.z).norm_squared();
+            h.eps2.push(ON_LINE * ON_LINE * l2);
+            let width = lattice.strips[p.strip].width_m;
+            h.core4.push((core_per_width * width).powi(4));
+        }
+        let component = |panel: usize| {
+            lattice.surfaces[lattice.strips[lattice.panels[panel].strip].surface].source
+        };
+        let mut start = 0;
+        for j in 1..=n {
+            if j == n || component(j) != component(start) {
+                h.components.push(start..j);
+                start = j;
+            }
+        }
+        h
+    }
+
+    /// Velocities at `p` from every horseshoe; `own` is the component the
+    /// point belongs to (no core there, AVL's cores elsewhere).
+    pub(crate) fn row(&self, p: Vec3, own: usize, out: &mut Row) {
+        let p = [p.x * self.inv_beta, p.y, p.z];
+        for (c, range) in self.components.iter().enumerate() {
+            let r = range.clone();
+            let (u, v, w) = (
+                &mut out.u[r.clone()],
+                &mut out.v[r.clone()],
+                &mut out.w[r.clone()],
+            );
+            let a = [
+                &self.ax[r.clone()],
+                &self.ay[r.clone()],
+                &self.az[r.clone()],
+            ];
+            let b = [
+                &self.bx[r.clone()],
+                &self.by[r.clone()],
+                &self.bz[r.clone()],
+            ];
+            if c == own {
+                exact(p, a, b, &self.eps2[r], [u, v, w]);
+            } else {
+                cored(p, a, b, &self.core4[r], [u, v, w]);
+            }
+            for x in out.u[range.clone()].iter_mut() {
+                *x *= self.inv_beta;
+            }
+        }
+    }
+}
+
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
+fn exact(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], eps2: &[f64], out: [&mut [f64]; 3]) {
+    let n = eps2.len();
+    let [ax, ay, az] = a;
+    let [bx, by, bz] = b;
+    let (ax, ay, az, bx, by, bz) = (&ax[..n], &ay[..n], &az[..n], &bx[..n], &by[..n], &bz[..n]);
+    let [ou, ov, ow] = out;
+    let (ou, ov, ow) = (&mut ou[..n], &mut ov[..n], &mut ow[..n]);
+    for j in 0..n {
+        let (rax, ray, raz) = (p[0] - ax[j], p[1] - ay[j], p[2] - az[j]);
+        let (rbx, rby, rbz) = (p[0] - bx[j], p[1] - by[j], p[2] - bz[j]);
+        let na = (rax * rax + ray * ray + raz * raz).sqrt();
+        let nb = (rbx * rbx + rby * rby + rbz * rbz).sqrt();
+        let cx = ray * rbz - raz * rby;
+        let cy = raz * rbx - rax * rbz;
+        let cz = rax * rby - ray * rbx;
+        let cross2 = cx * cx + cy * cy + cz * cz;
+        let l2 = eps2[j] / (ON_LINE * ON_LINE);
+        let dot = rax * rbx + ray * rby + raz * rbz;
+        let fbound = (na + nb) / (na * nb * (na * nb + dot));
+        let fbound = if cross2 > eps2[j] * l2 { fbound } else { 0.0 };
+        let perp_a = ray * ray + raz * raz;
+        let perp_b = rby * rby + rbz * rbz;
+        let fa = (na + rax) / (na * perp_a);
+        let fa = if perp_a > eps2[j] { fa } else { 0.0 };
+        let fb = (nb + rbx) / (nb * perp_b);
+        let fb = if perp_b > eps2[j] { fb } else { 0.0 };
+        ou[j] = cx * fbound * INV_FOUR_PI;
+        ov[j] = (cy * fbound - rbz * fb + raz * fa) * INV_FOUR_PI;
+        ow[j] = (cz * fbound + rby * fb - ray * fa) * INV_FOUR_PI;
+    }
+}
+
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
+fn cored(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], core4: &[f64], out: [&mut [f64]; 3]) {
+    let n = core4.len();
+    let [ax, ay, az] = a;
+    let [bx, by, bz] = b;
+    let (ax, ay, az, bx, by, bz) = (&ax[..n], &ay[..n], &az[..n], &bx[..n], &by[..n], &bz[..n]);
+    let [ou, ov, ow] = out;
+    let (ou, ov, ow) = (&mut ou[..n], &mut ov[..n], &mut ow[..n]);
+    for j in 0..n {
+        let c4 = core4[j];
+        let (rax, ray, raz) = (p[0] - ax[j], p[1] - ay[j], p[2] - az[j]);
+        let (rbx, rby, rbz) = (p[0] - bx[j], p[1] - by[j], p[2] - bz[j]);
+        let asq = rax * rax + ray * ray + raz * raz;
+        let bsq = rbx * rbx + rby * rby + rbz * rbz;
+        let na = asq.sqrt();
+        let nb = bsq.sqrt();
+        let cx = ray * rbz - raz * rby;
+        let cy = raz * rbx - rax * rbz;
+        let cz = rax * rby - ray * rbx;
+        let cross2 = cx * cx + cy * cy + cz * cz;
+        let adb = rax * rbx + ray * rby + raz * rbz;
+        let lsq = asq + bsq - 2.0 * adb;
+        let t = ((bsq - adb) / (bsq * bsq + c4).sqrt().sqrt()
+            + (asq - adb) / (asq * asq + c4).sqrt().sqrt())
+            / (cross2 * cross2 + lsq * lsq * c4).sqrt();
+        let t = if cross2 > 0.0 { t } else { 0.0 };
+        let perp_a = ray * ray + raz * raz;
+        let perp_b = rby * rby + rbz * rbz;
+        let fa = (1.0 + rax / na) / (perp_a * perp_a + c4).sqrt();
+        let fa = if na > 0.0 { fa } else { 0.0 };
+        let fb = (1.0 + rbx / nb) / (perp_b * perp_b + c4).sqrt();
+        let fb = if nb > 0.0 { fb } else { 0.0 };
+        ou[j] = cx * t * INV_FOUR_PI;
+        ov[j] = (cy * t - rbz * fb + raz * fa) * INV_FOUR_PI;
+        ow[j] = (cz * t + rby * fb - ray * fa) * INV_FOUR_PI;
+    }
+}
+
+/// Dot product with eight independent partial sums, so that it vectorises.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; 8];
+    let chunks = n / 8;
+    for c in 0..chunks {
+        for l in 0..8 {
+            acc[l] += a[c * 8 + l] * b[c * 8 + l];
+        }
+    }
+    let mut tail = 0.0;
+    for j in chunks * 8..n {
+        tail += a[j] * b[j];
+    }
+    acc.iter().sum::<f64>() + tail
+}
