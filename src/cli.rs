@@ -10,6 +10,7 @@ use sailtrim_physics::geometry::GeometryLimits;
 
 use crate::reference;
 use crate::wire::analysis::{self, AnalysisError, AnalysisLimits, AnalysisRequest};
+use crate::wire::estimate;
 use crate::wire::geometry::GeometryDto;
 use crate::wire::vlm::{VlmRequest, analyze};
 use crate::wire::{InputError, atmosphere::atmosphere, from_json};
@@ -44,6 +45,11 @@ pub enum Command {
     /// Full equilibrium analysis of a design candidate: trim, guidance, drift, stability.
     Analyze {
         /// JSON request file (`-` for standard input); absent: the reference design.
+        file: Option<String>,
+    },
+    /// The chapter-3 closed forms for a design candidate (no vortex lattice).
+    Estimate {
+        /// JSON analysis request (`-` for standard input); absent: the reference design.
         file: Option<String>,
     },
 }
@@ -140,11 +146,15 @@ pub fn run(command: Command) -> Result<String, CliError> {
             ExampleKind::Vlm => Ok(to_json(&reference::vlm_request())),
         },
         Command::Vlm(args) => vlm(args),
+        Command::Estimate { file } => {
+            let request = analysis_request(file)?;
+            Ok(to_json(&estimate::estimate(
+                &request,
+                &AnalysisLimits::default(),
+            )?))
+        }
         Command::Analyze { file } => {
-            let request = match file {
-                Some(path) => from_json::<AnalysisRequest>(&read_text(&path)?)?,
-                None => reference::analysis_request(),
-            };
+            let request = analysis_request(file)?;
             let problem = request.to_problem(&AnalysisLimits::default())?;
             match analysis::analyze(&problem) {
                 Ok(r) => Ok(to_json(&r)),
@@ -163,6 +173,13 @@ pub fn run(command: Command) -> Result<String, CliError> {
             }
         }
     }
+}
+
+fn analysis_request(file: Option<String>) -> Result<AnalysisRequest, CliError> {
+    Ok(match file {
+        Some(path) => from_json::<AnalysisRequest>(&read_text(&path)?)?,
+        None => reference::analysis_request(),
+    })
 }
 
 fn vlm(args: VlmArgs) -> Result<String, CliError> {

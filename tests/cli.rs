@@ -143,7 +143,7 @@ fn malformed_json_is_reported_as_such() {
 
 #[test]
 fn invalid_fields_are_named_by_json_pointer() {
-    let example = String::from_utf8(sailtrim(&["example"], None).stdout).unwrap();
+    let example = String::from_utf8(sailtrim(&["example", "vlm"], None).stdout).unwrap();
     let mut v: Value = serde_json::from_str(&example).unwrap();
     v["geometry"]["parametric"]["wing"]["root_chord_m"] = Value::from(-1.0);
     fails_with(

@@ -7,6 +7,7 @@
 
 pub mod analysis;
 pub mod atmosphere;
+pub mod estimate;
 pub mod geometry;
 pub mod vlm;
 

@@ -37,7 +37,7 @@ pub enum BalloonError {
     /// A quantity that must be a finite number greater than zero was not.
     #[error("{name} must be a finite number greater than zero, got {value}")]
     NotPositiveFinite {
-        /// Which quantity (with its unit), e.g. `"balloon volume [m³]"`.
+        /// Which quantity (with its unit), e.g. `"balloon volume (m³)"`.
         name: &'static str,
         /// The rejected value.
         value: f64,
@@ -83,7 +83,7 @@ pub struct Balloon {
 }
 
 impl Balloon {
-    /// A balloon from its mass [kg], volume [m³] and drag coefficient, each checked to be finite
+    /// A balloon from its mass (kg), volume (m³) and drag coefficient, each checked to be finite
     /// and greater than zero.
     pub fn new(mass_kg: f64, volume_m3: f64, drag_coefficient: f64) -> Result<Self, BalloonError> {
         let balloon = Self {
@@ -95,7 +95,7 @@ impl Balloon {
         Ok(balloon)
     }
 
-    /// A balloon from its mass [kg], sphere radius [m] and drag coefficient, with
+    /// A balloon from its mass (kg), sphere radius (m) and drag coefficient, with
     /// `V = 4/3·π·R³`; every input checked to be finite and greater than zero.
     pub fn from_radius(
         mass_kg: f64,

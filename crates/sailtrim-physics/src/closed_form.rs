@@ -253,8 +253,8 @@ pub struct MaximumGuidance {
     pub unconstrained_lift_n: f64,
 }
 
-/// The lift that maximises the guidance `T_zo` of a sail of weight `weight_n` [N] with
-/// `y_cm/y_l = ycm_over_yl`, optionally capped by `lift_cap_n` = `CL_max·q·S` [N], and which limit
+/// The lift that maximises the guidance `T_zo` of a sail of weight `weight_n` (N) with
+/// `y_cm/y_l = ycm_over_yl`, optionally capped by `lift_cap_n` = `CL_max·q·S` (N), and which limit
 /// binds.
 ///
 /// Derivation: with `sin θx = (y_l/y_cm)·L/W`, `T_zo = L·cos θx = ½·(y_cm/y_l)·W·sin 2θx`, which
@@ -322,8 +322,8 @@ pub fn dynamic_pressure_pa(density_kg_m3: f64, airspeed_mps: f64) -> Result<f64,
     Ok(0.5 * density_kg_m3 * airspeed_mps * airspeed_mps)
 }
 
-/// Lift `L = CL·q·S` (eq 3.8), in N, from the lift coefficient, the dynamic pressure [Pa] and the
-/// reference (projected wing) area [m²]. With `CL = CL_max` it is the `lift_cap_n` of
+/// Lift `L = CL·q·S` (eq 3.8), in N, from the lift coefficient, the dynamic pressure (Pa) and the
+/// reference (projected wing) area (m²). With `CL = CL_max` it is the `lift_cap_n` of
 /// [`maximum_guidance`].
 pub fn lift_n(
     lift_coefficient: f64,
@@ -355,8 +355,8 @@ pub struct Stability {
 
 /// Static pitch stability of a tethered sail (thesis §3.2 with the corrections of `physics.md` §9).
 ///
-/// Inputs: lift-curve slope `CL_α` [1/rad] (> 0), reference chord `c` [m], chordwise positions of
-/// the neutral point, tether point and centre of mass (`x` aft from a common origin) [m], and
+/// Inputs: lift-curve slope `CL_α` (1/rad) (> 0), reference chord `c` (m), chordwise positions of
+/// the neutral point, tether point and centre of mass (`x` aft from a common origin) (m), and
 /// `y_l/y_cm = yl_over_ycm` (> 0).
 ///
 /// From eq 3.20, `Cm = Cm0 + CL·(x_cm − x_np)/c + CL·(1 − y_l/y_cm)·(x_T − x_cm)/c` (lift at the

@@ -1026,6 +1026,45 @@ fn a_flat_plate_at_zero_incidence_carries_no_load() {
 }
 
 #[test]
+fn nose_up_twist_acts_as_incidence() {
+    // Twist rotates the flow-tangency normals (AVL's convention): a wing
+    // twisted θ nose up at α = 0 meets the freestream as the untwisted wing
+    // at α = θ does. Only the projection of the lattice's own induced
+    // velocity on the turned normals differs (its chordwise part, times θ),
+    // which here shifts the circulation by 0.1 % of its peak.
+    let theta = 3f64.to_radians();
+    let plain = rectangle(6.0, 20, 8);
+    let mut twisted = plain.clone();
+    for sec in &mut twisted.surfaces[0].sections {
+        sec.twist_rad = theta;
+    }
+    let t = system(&twisted);
+    let t = t.evaluate(&condition(&t, 0.0)).unwrap();
+    let p = system(&plain);
+    let p = p.evaluate(&condition(&p, theta.to_degrees())).unwrap();
+    assert_rel(
+        "CL twisted vs inclined",
+        t.coefficients().cl,
+        p.coefficients().cl,
+        0.01,
+    );
+    let scale = p
+        .strips
+        .iter()
+        .map(|s| s.circulation_m.abs())
+        .fold(0.0, f64::max);
+    for (a, b) in t.strips.iter().zip(&p.strips) {
+        assert_same(
+            "strip circulation",
+            a.circulation_m,
+            b.circulation_m,
+            5e-3,
+            scale,
+        );
+    }
+}
+
+#[test]
 fn a_cambered_wing_at_zero_incidence_lifts_and_pitches_nose_down() {
     let mut g = rectangle(6.0, 30, 12);
     for sec in &mut g.surfaces[0].sections {

@@ -258,6 +258,15 @@ impl Problem {
         }
     }
 
+    /// Altitude, m, where a balloon of `balloon_mass_kg` floats carrying `load_n` downwards.
+    pub fn float_altitude_m(
+        &self,
+        balloon_mass_kg: f64,
+        load_n: f64,
+    ) -> Result<f64, EquilibriumError> {
+        newton::float_altitude(self, balloon_mass_kg, load_n)
+    }
+
     /// Solves for the equilibrium.
     pub fn solve(&self, options: &SolverOptions) -> Result<Equilibrium, EquilibriumError> {
         self.validate()?;

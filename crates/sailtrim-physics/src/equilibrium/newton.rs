@@ -189,7 +189,11 @@ pub(super) fn solve(
 }
 
 /// Altitude where the balloon floats carrying `load_n` downwards.
-fn float_altitude(problem: &Problem, mass: f64, load_n: f64) -> Result<f64, EquilibriumError> {
+pub(super) fn float_altitude(
+    problem: &Problem,
+    mass: f64,
+    load_n: f64,
+) -> Result<f64, EquilibriumError> {
     let g = &problem.gravity;
     let net = |h: f64| -> Result<f64, EquilibriumError> {
         Ok(
