@@ -9,6 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use sailtrim_physics::geometry::GeometryLimits;
 
 use crate::reference;
+use crate::serve::ServeArgs;
 use crate::wire::analysis::{self, AnalysisError, AnalysisLimits, AnalysisRequest};
 use crate::wire::estimate;
 use crate::wire::geometry::GeometryDto;
@@ -22,12 +23,23 @@ use crate::wire::{InputError, atmosphere::atmosphere, from_json};
     about = "Design analysis of sails that guide high-altitude balloons"
 )]
 pub struct Cli {
+    /// Without a command: serve HTTP (as `serve` with its defaults and environment).
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Serve the HTTP API (the default command).
+    Serve(ServeArgs),
+    /// Exit 0 if the service answers 200 at the URL (container health checks).
+    Healthcheck {
+        #[arg(long, default_value = "http://127.0.0.1:8080/healthz")]
+        url: String,
+        /// Seconds to wait.
+        #[arg(long, default_value_t = 3.0)]
+        timeout_s: f64,
+    },
     /// US Standard Atmosphere 1976 at a geometric altitude (0–86 000 m), as JSON.
     Atmosphere {
         /// Geometric altitude above mean sea level, m.
@@ -140,6 +152,7 @@ fn to_json<T: serde::Serialize>(value: &T) -> String {
 /// Runs a command and returns what it prints.
 pub fn run(command: Command) -> Result<String, CliError> {
     match command {
+        Command::Serve(_) | Command::Healthcheck { .. } => Ok(String::new()),
         Command::Atmosphere { altitude_m } => Ok(to_json(&atmosphere(altitude_m, "altitude_m")?)),
         Command::Example { which } => match which {
             ExampleKind::Analyze => Ok(to_json(&reference::analysis_request())),

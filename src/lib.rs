@@ -3,6 +3,8 @@
 //! reference design and command line — over the pure physics of
 //! [`sailtrim_physics`].
 
+pub mod api;
 pub mod cli;
 pub mod reference;
+pub mod serve;
 pub mod wire;

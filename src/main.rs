@@ -1,17 +1,53 @@
-//! The `sailtrim` binary: parses arguments, runs a command, maps failures to
-//! exit statuses (2: bad input).
+//! The `sailtrim` binary: parses arguments, serves HTTP (the default) or
+//! runs a command, and maps failures to exit statuses (2: bad input, 3: no
+//! equilibrium, 1: the service could not run or is unhealthy).
+
+use std::time::Duration;
 
 use clap::Parser;
 
-use sailtrim::cli::{Cli, run};
+use sailtrim::cli::{Cli, Command, run};
+use sailtrim::serve::{self, ServeArgs};
 
 fn main() {
     let cli = Cli::parse();
-    match run(cli.command) {
-        Ok(out) => println!("{out}"),
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::exit(e.exit_code());
+    match cli.command {
+        None => serve_blocking(ServeArgs::default()),
+        Some(Command::Serve(args)) => serve_blocking(args),
+        Some(Command::Healthcheck { url, timeout_s }) => {
+            match serve::healthcheck(&url, Duration::from_secs_f64(timeout_s.clamp(0.1, 60.0))) {
+                Ok(()) => println!("healthy"),
+                Err(e) => {
+                    eprintln!("{e}");
+                    std::process::exit(1);
+                }
+            }
         }
+        Some(command) => match run(command) {
+            Ok(out) => println!("{out}"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                std::process::exit(e.exit_code());
+            }
+        },
+    }
+}
+
+fn serve_blocking(args: ServeArgs) {
+    serve::init_logging();
+    let runtime = match tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("cannot start the async runtime: {e}");
+            std::process::exit(1);
+        }
+    };
+    if let Err(e) = runtime.block_on(serve::serve(args)) {
+        tracing::error!(error = %e, "the service stopped on an error");
+        eprintln!("error: {e}");
+        std::process::exit(1);
     }
 }

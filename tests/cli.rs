@@ -218,3 +218,233 @@ fn avl_errors_name_the_line() {
         &["cannot read"],
     );
 }
+
+// ---------------------------------------------------------------------------
+// `sailtrim analyze`: the equilibrium end to end.
+// ---------------------------------------------------------------------------
+
+/// The example analysis request (the reference design), as JSON.
+fn analysis_example() -> Value {
+    let out = sailtrim(&["example", "analyze"], None);
+    serde_json::from_slice(&out.stdout).expect("the example is JSON")
+}
+
+/// Runs `sailtrim analyze FILE` on `request` written to a fresh file.
+fn analyze_file(request: &Value, name: &str) -> Output {
+    let dir = std::env::temp_dir().join(format!("sailtrim-cli-analyze-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.json"));
+    std::fs::write(&path, request.to_string()).unwrap();
+    sailtrim(&["analyze", path.to_str().unwrap()], None)
+}
+
+fn f(v: &Value, pointer: &str) -> f64 {
+    v.pointer(pointer)
+        .and_then(Value::as_f64)
+        .unwrap_or_else(|| panic!("{pointer} missing or not a number"))
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs())
+}
+
+/// Exit status 3 and the diagnostics object printed after the message.
+fn no_equilibrium(out: &Output, needles: &[&str]) -> Value {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "exit status; stderr: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(
+        out.stdout.is_empty(),
+        "an answer was printed: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    assert!(stderr.contains("no equilibrium"), "{stderr}");
+    for n in needles {
+        assert!(stderr.contains(n), "stderr lacks {n:?}: {stderr}");
+    }
+    let start = stderr.find('{').expect("diagnostics follow the message");
+    let d: Value = serde_json::from_str(&stderr[start..]).expect("diagnostics are JSON");
+    assert!(d["reason"].is_string(), "{d}");
+    d
+}
+
+#[test]
+fn the_balloon_balances_recomputed_from_the_analysis_fields_alone_hold() {
+    let request = analysis_example();
+    let v = json(&sailtrim(&["analyze"], None));
+    let from_file = json(&analyze_file(&request, "reference"));
+    assert_eq!(
+        v, from_file,
+        "the example file and the built-in design differ"
+    );
+
+    let radius = f(&request, "/balloon/radius_m");
+    let cd = f(&request, "/balloon/drag_coefficient");
+    let length = f(&request, "/tether/length_m");
+    let h_b = f(&v, "/state/balloon_altitude_m");
+    let h_t = f(&v, "/state/tether_point_altitude_m");
+    let m_b = f(&v, "/state/balloon_mass_kg");
+    let volume = f(&v, "/state/balloon_volume_m3");
+    assert!(rel(volume, 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3)) < 1e-12);
+    let t = [
+        f(&v, "/guidance/tether_force_on_balloon_n/0"),
+        f(&v, "/guidance/tether_force_on_balloon_n/1"),
+        f(&v, "/guidance/tether_force_on_balloon_n/2"),
+    ];
+    let drift = [
+        f(&v, "/drift/along_wind_mps"),
+        f(&v, "/drift/cross_wind_mps"),
+    ];
+
+    // Air and gravity at the balloon: US 1976 (checked elsewhere against
+    // the standard's tables) and thesis eq 4.7 with physics.md's constants.
+    let atmosphere = json(&sailtrim(&["atmosphere", &h_b.to_string()], None));
+    let rho = atmosphere["density_kg_m3"].as_f64().unwrap();
+    let rho_crate = sailtrim_physics::atmosphere::us76(h_b)
+        .unwrap()
+        .density_kg_m3;
+    assert_eq!(rho, rho_crate);
+    let g = 6.67430e-11 * 5.9722e24 / (6.371e6 + h_b).powi(2);
+
+    // Vertical: buoyancy less the balloon's weight against the tether's pull.
+    let buoyancy = (rho * volume - m_b) * g;
+    assert!(
+        rel(buoyancy, -t[1]) < 1e-6,
+        "buoyancy {buoyancy} vs pull {}",
+        -t[1]
+    );
+    // Horizontal: drag K·V_rel·|V_rel| against the pull, K = ½πC_Dρ R².
+    let k = 0.5 * std::f64::consts::PI * cd * rho * radius * radius;
+    let speed = drift[0].hypot(drift[1]);
+    let pull_h = t[0].hypot(t[2]);
+    assert!(((k * drift[0] * speed) - t[0]).abs() < 1e-6 * pull_h);
+    assert!(((k * drift[1] * speed) - t[2]).abs() < 1e-6 * pull_h);
+    assert!(rel(k * speed * speed, pull_h) < 1e-6);
+    // Tether: straight from the balloon to the tether point along T.
+    let tension = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+    let cos_inclination = -t[1] / tension;
+    assert!(rel(h_b - h_t, length * cos_inclination) < 1e-6);
+    assert!(
+        (f(&v, "/state/tether_inclination_deg").to_radians().cos() - cos_inclination).abs() < 1e-9
+    );
+    let offset = [
+        f(&v, "/state/sail_offset_m/0"),
+        f(&v, "/state/sail_offset_m/1"),
+    ];
+    assert!(
+        rel(
+            offset[0].hypot(offset[1]),
+            length * (1.0 - cos_inclination.powi(2)).sqrt()
+        ) < 1e-6
+    );
+
+    // The sail's balance is not in the response; its pull on the balloon is
+    // consistent with the guidance fields.
+    assert!(rel(tension, f(&v, "/guidance/tether_tension_n")) < 1e-12);
+    assert_eq!(t[2], f(&v, "/guidance/cross_wind_force_n"));
+    assert_eq!(t[0], f(&v, "/guidance/along_wind_force_n"));
+    // Positive cross-wind pull is to the right of the wind: with the wind
+    // towards the east, to the south.
+    assert!(t[2] > 0.0);
+    assert_eq!(v["guidance"]["side"], "right of the wind");
+    let wind_b = [
+        f(&v, "/state/wind_at_balloon_mps/0"),
+        f(&v, "/state/wind_at_balloon_mps/1"),
+    ];
+    assert_eq!(wind_b, [30.0, 0.0]);
+    assert!((f(&v, "/drift/ground_velocity_east_mps") - (30.0 + drift[0])).abs() < 1e-12);
+    assert!((f(&v, "/drift/ground_velocity_north_mps") - -drift[1]).abs() < 1e-12);
+    assert!(v["solver"]["converged"].as_bool().unwrap());
+    assert!(f(&v, "/solver/residual_norm") <= 1e-9);
+    // physics.md §10's rough check: guidance ≈ 120 N, drift ≈ 2.8 m/s.
+    assert!((t[2] - 120.0).abs() < 10.0 && (drift[1] - 2.8).abs() < 0.3);
+}
+
+#[test]
+fn invalid_analysis_inputs_are_named_by_json_pointer_with_exit_status_2() {
+    let cases: [(&str, fn(&mut Value), &[&str]); 6] = [
+        (
+            "mass",
+            |v| v["sail"]["mass_kg"] = Value::from(0.0),
+            &["/sail/mass_kg", "positive"],
+        ),
+        (
+            "cl",
+            |v| v["control"]["value"] = Value::from(1.2),
+            &["/control/value", "unreachable"],
+        ),
+        (
+            "float",
+            |v| v["balloon"]["float_altitude_m"] = Value::from(90_000.0),
+            &["/balloon/float_altitude_m", "86"],
+        ),
+        (
+            "float_low",
+            |v| v["balloon"]["float_altitude_m"] = Value::from(-10.0),
+            &["/balloon/float_altitude_m"],
+        ),
+        (
+            "wind_order",
+            |v| v["wind"]["profile"][1]["altitude_m"] = Value::from(10_000.0),
+            &["/wind/profile/1/altitude_m"],
+        ),
+        (
+            "radius_and_volume",
+            |v| v["balloon"]["volume_m3"] = Value::from(5e5),
+            &["/balloon", "exactly one"],
+        ),
+    ];
+    for (name, edit, needles) in cases {
+        let mut request = analysis_example();
+        edit(&mut request);
+        let out = analyze_file(&request, name);
+        assert!(out.stdout.is_empty(), "{name}: an answer was printed");
+        fails_with(&out, needles);
+    }
+}
+
+#[test]
+fn an_analysis_without_an_equilibrium_exits_with_status_3_and_diagnostics() {
+    // Cut short: the last residuals, one per equation.
+    let mut request = analysis_example();
+    request["solver"] = serde_json::json!({"max_iterations": 1, "continuation_steps": 0});
+    let d = no_equilibrium(&analyze_file(&request, "cut_short"), &["did not converge"]);
+    assert_eq!(d["reason"], "max_iterations");
+    assert_eq!(d["iterations"], 1);
+    let residuals = d["residuals"].as_object().expect("residuals");
+    assert_eq!(residuals.len(), 11);
+    let largest = residuals
+        .values()
+        .map(|r| r.as_f64().unwrap().abs())
+        .fold(0.0, f64::max);
+    assert_eq!(largest, d["residual_norm"].as_f64().unwrap());
+    assert!(largest > 1e-9);
+
+    // A 50 g sail with the reference lift: the hanging closed form wants a
+    // pushing tether. No answer that looks like one: a typed failure.
+    let mut request = analysis_example();
+    request["sail"]["mass_kg"] = Value::from(0.05);
+    let out = analyze_file(&request, "light");
+    if out.status.success() {
+        let v = json(&out);
+        assert!(f(&v, "/guidance/tether_force_on_balloon_n/1") < 0.0);
+        assert!(f(&v, "/state/sail_altitude_m") < f(&v, "/state/balloon_altitude_m"));
+    } else {
+        let d = no_equilibrium(&out, &[]);
+        let reason = d["reason"].as_str().unwrap();
+        assert!(
+            ["slack_tether", "stalled", "max_iterations", "diverged"].contains(&reason),
+            "{reason}"
+        );
+    }
+
+    // No wind difference between the sail and the balloon: no airspeed.
+    let mut request = analysis_example();
+    request["wind"]["profile"][1]["east_mps"] = Value::from(10.0);
+    no_equilibrium(&analyze_file(&request, "calm"), &["wind difference"]);
+
+    // A balloon that cannot carry the sail.
+    let mut request = analysis_example();
+    request["balloon"]["radius_m"] = Value::from(10.0);
+    no_equilibrium(&analyze_file(&request, "small"), &["cannot float"]);
+}

@@ -47,7 +47,7 @@ fn default_elevator_name() -> String {
 }
 
 /// A design candidate to analyse.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct AnalysisRequest {
     pub sail: SailDto,
@@ -65,7 +65,7 @@ pub struct AnalysisRequest {
 }
 
 /// The sail: mass properties, attachment, geometry and limits.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SailDto {
     pub mass_kg: f64,
@@ -92,7 +92,7 @@ pub struct SailDto {
 }
 
 /// The balloon: `mass_kg` or `float_altitude_m`, and `volume_m3` or `radius_m`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BalloonDto {
     /// Balloon + gondola + lift gas, sail excluded, kg.
@@ -109,21 +109,21 @@ pub struct BalloonDto {
     pub drag_coefficient: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TetherDto {
     /// Straight, massless tether, m.
     pub length_m: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct WindDto {
     /// Rows in increasing altitude; linear between rows, held outside.
     pub profile: Vec<WindRowDto>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct WindRowDto {
     pub altitude_m: f64,
@@ -133,7 +133,7 @@ pub struct WindRowDto {
     pub north_mps: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ControlModeDto {
     /// `value` is the lattice angle of attack, degrees.
@@ -144,14 +144,14 @@ pub enum ControlModeDto {
     Elevator,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ControlDto {
     pub mode: ControlModeDto,
     pub value: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum AeroModelKind {
     #[default]
@@ -159,7 +159,7 @@ pub enum AeroModelKind {
     Derivatives,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct AeroModelDto {
     #[serde(default)]
@@ -175,7 +175,7 @@ pub struct AeroModelDto {
 /// Thesis eqs 4.19–4.26 with the elevator drag even in δe. Coefficients in
 /// the VLM's conventions, moments about the centre of mass; derivatives per
 /// radian (of α, β and δe).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 #[allow(non_snake_case)]
 pub struct DerivativesDto {
@@ -225,7 +225,7 @@ pub struct DerivativesDto {
 }
 
 /// Gravity constants (thesis eq 4.7).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ConstantsDto {
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -236,7 +236,7 @@ pub struct ConstantsDto {
     pub earth_radius_m: Option<f64>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SolverDto {
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -629,7 +629,7 @@ fn problem_error(e: &EquilibriumError) -> InputError {
 }
 
 /// Trim of the sail.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[allow(non_snake_case)]
 pub struct TrimDto {
     /// Lattice angle of attack (geometry axes, AVL's convention), degrees.
@@ -651,7 +651,7 @@ pub struct TrimDto {
 }
 
 /// What the sail does for the balloon.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct GuidanceDto {
     /// Tether pull on the balloon across the wind (O frame z: right of the wind looking downwind), N.
     pub cross_wind_force_n: f64,
@@ -664,7 +664,7 @@ pub struct GuidanceDto {
     pub side: String,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct DriftDto {
     /// Balloon velocity relative to its air, across the wind (O frame z), m/s.
     pub cross_wind_mps: f64,
@@ -676,7 +676,7 @@ pub struct DriftDto {
     pub ground_velocity_north_mps: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct StabilityDto {
     /// Full model: −Cm_α(total)/CL_α, reference chords; > 0 stable.
     pub static_margin: f64,
@@ -700,7 +700,7 @@ pub struct StabilityDto {
     pub stable: bool,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct StateDto {
     pub balloon_altitude_m: f64,
     /// Altitude of the sail's centre of mass, m.
@@ -724,17 +724,18 @@ pub struct StateDto {
     pub wind_at_sail_mps: [f64; 2],
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct AeroDto {
     pub coefficients: CoefficientsDto,
     /// Derivatives of the aerodynamics at the trim (VLM only; empty for the derivative model).
+    #[schema(value_type = Object)]
     pub derivatives: Map<String, Value>,
     pub span_efficiency: Option<f64>,
     /// Largest section cl (VLM) or CL (derivative model).
     pub max_section_cl: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct FlagsDto {
     pub stall: bool,
     pub section_stall: bool,
@@ -743,7 +744,7 @@ pub struct FlagsDto {
     pub slack_tether: bool,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct SolverReportDto {
     pub converged: bool,
     pub iterations: usize,
@@ -755,7 +756,7 @@ pub struct SolverReportDto {
 }
 
 /// The analysis of one candidate.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct AnalysisResponse {
     pub trim: TrimDto,
     pub guidance: GuidanceDto,

@@ -5,7 +5,7 @@ use sailtrim_physics::atmosphere::{GravityModel, us76};
 use super::InputError;
 
 /// US Standard Atmosphere 1976 at one altitude.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
 pub struct AtmosphereResponse {
     /// Geometric altitude above mean sea level, m.
     pub altitude_m: f64,

@@ -23,7 +23,7 @@ use super::InputError;
 use super::analysis::{AnalysisLimits, AnalysisRequest};
 
 /// The 2-D trim at one lift.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[allow(non_snake_case)]
 pub struct ClosedTrimDto {
     pub lift_n: f64,
@@ -40,7 +40,7 @@ pub struct ClosedTrimDto {
 }
 
 /// Closed-form estimate of a design candidate.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct EstimateResponse {
     /// Sail weight at its altitude, N.
     pub sail_weight_n: f64,
@@ -65,7 +65,7 @@ pub struct EstimateResponse {
     pub stability: ClosedStabilityDto,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct ClosedStabilityDto {
     /// Planform estimate (Helmbold per surface, tail in the wing's downwash), geometry x, m.
     pub neutral_point_x_m: f64,

@@ -18,7 +18,7 @@ use super::{InputError, pointer_token};
 /// `reference`) or `avl`.
 ///
 /// Geometry axes (AVL's): x aft along the chord, y spanwise, z normal, metres.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GeometryDto {
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -34,7 +34,7 @@ pub struct GeometryDto {
 }
 
 /// A wing (root at y = 0, the tether end; tip at y = span) and an optional tail.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ParametricDto {
     pub wing: WingDto,
@@ -61,7 +61,7 @@ fn one() -> f64 {
     1.0
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct WingDto {
     pub span_m: f64,
@@ -84,7 +84,7 @@ pub struct WingDto {
     pub spanwise_panels: usize,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TailDto {
     pub span_m: f64,
@@ -110,7 +110,7 @@ pub struct TailDto {
 }
 
 /// Profile drag polar `cd = cd0 + cd2·cl²`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PolarDto {
     pub cd0: f64,
@@ -118,7 +118,7 @@ pub struct PolarDto {
     pub cd2: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum SpacingDto {
     Uniform,
@@ -130,7 +130,7 @@ pub enum SpacingDto {
     NegativeSine,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SurfaceDto {
     pub name: String,
@@ -148,7 +148,7 @@ pub struct SurfaceDto {
     pub profile_polar: Option<PolarDto>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SectionDto {
     pub leading_edge_m: [f64; 3],
@@ -161,7 +161,7 @@ pub struct SectionDto {
     pub controls: Vec<ControlDto>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ControlDto {
     pub name: String,
@@ -174,7 +174,7 @@ pub struct ControlDto {
     pub duplicate_sign: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ReferenceDto {
     pub area_m2: f64,

@@ -14,7 +14,7 @@ pub mod vlm;
 use serde::de::DeserializeOwned;
 
 /// One problem with one field of a request.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, utoipa::ToSchema)]
 pub struct FieldError {
     /// JSON pointer to the offending field ("" for the whole document).
     pub pointer: String,

@@ -15,7 +15,7 @@ use super::geometry::GeometryDto;
 use super::{InputError, finite, pointer_token};
 
 /// A geometry and the condition to analyse it at.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VlmRequest {
     pub geometry: GeometryDto,
@@ -30,7 +30,7 @@ pub struct VlmRequest {
 /// stability axes); control deflections by control name, degrees, positive by
 /// the right-hand rule about the hinge axis (trailing edge towards −z for a
 /// surface defined towards +y).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ConditionDto {
     #[serde(default)]
@@ -149,7 +149,7 @@ fn names(controls: &[String]) -> String {
 }
 
 /// Coefficients on the wire (AVL's names and conventions).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[allow(non_snake_case)]
 pub struct CoefficientsDto {
     /// Lift, normal to the freestream in the x–z plane (stability axes).
@@ -189,7 +189,7 @@ impl From<&Coefficients> for CoefficientsDto {
 }
 
 /// One strip of the span loading.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct StripDto {
     /// Surface name index into `surfaces`.
     pub surface: usize,
@@ -205,7 +205,7 @@ pub struct StripDto {
 }
 
 /// Control trimmed to Cm = 0.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[allow(non_snake_case)]
 pub struct TrimDto {
     pub control: String,
@@ -215,13 +215,14 @@ pub struct TrimDto {
 }
 
 /// The VLM's answer.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct VlmResponse {
     pub condition: ConditionDto,
     pub coefficients: CoefficientsDto,
     /// `X_alpha_per_rad`, `X_beta_per_rad`, rate derivatives `X_p`, `X_q`, `X_r`
     /// (per unit normalised rate) and `X_<control>_per_deg`, for X in CL, CD,
     /// CY, Cl, Cm, Cn.
+    #[schema(value_type = Object)]
     pub derivatives: Map<String, Value>,
     /// x of the neutral point, geometry axes, m.
     pub neutral_point_x_m: f64,

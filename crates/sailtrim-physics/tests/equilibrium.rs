@@ -1,10 +1,16 @@
 //! The balloon–tether–sail equilibrium: closed-form limits, independent
 //! balance checks, mode consistency, trends and bad inputs.
+//!
+//! References are computed here, from the thesis's chapter-3 closed forms
+//! (physics.md §8) and from the balances of §4–§6 written out again, never
+//! taken from the code under test.
 
 use sailtrim_physics::Vec3;
-use sailtrim_physics::atmosphere::GravityModel;
+use sailtrim_physics::atmosphere::{G0_MPS2, GravityModel};
+use sailtrim_physics::equilibrium::stability::{self, Stability};
 use sailtrim_physics::equilibrium::{
-    BalloonMass, BalloonSpec, ControlMode, LatticeAero, Problem, SailAero, SailBody, SolverOptions,
+    BalloonMass, BalloonSpec, ControlMode, DerivativeModel, Equilibrium, EquilibriumError,
+    LatticeAero, Problem, SailAero, SailBody, SolverOptions, State, StopReason,
 };
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::parametric::{ParametricSail, TailParams, WingParams};
@@ -12,6 +18,37 @@ use sailtrim_physics::geometry::{Camber, GeometryLimits, ProfilePolar};
 use sailtrim_physics::vlm::VlmSystem;
 use sailtrim_physics::wind::{WindProfile, WindRow};
 
+// ---------------------------------------------------------------------------
+// Helpers
+// ---------------------------------------------------------------------------
+
+/// Wind towards `heading` (east, north; unit) of `low` m/s at 20 km and
+/// `high` m/s at 35 km, linear between (the reference profile of §10 when
+/// the heading is east, 10 and 30 m/s).
+fn shear_wind(heading: [f64; 2], low: f64, high: f64) -> WindProfile {
+    WindProfile::new(
+        vec![
+            WindRow {
+                altitude_m: 20_000.0,
+                east_mps: low * heading[0],
+                north_mps: low * heading[1],
+            },
+            WindRow {
+                altitude_m: 35_000.0,
+                east_mps: high * heading[0],
+                north_mps: high * heading[1],
+            },
+        ],
+        100,
+    )
+    .unwrap()
+}
+
+fn sphere_volume(radius_m: f64) -> f64 {
+    4.0 / 3.0 * std::f64::consts::PI * radius_m.powi(3)
+}
+
+/// The reference design of physics.md §10 with the vortex lattice.
 fn reference_problem(control: ControlMode) -> Problem {
     let sail = ParametricSail {
         wing: WingParams {
@@ -47,6 +84,8 @@ fn reference_problem(control: ControlMode) -> Problem {
     let geometry = sail.to_geometry().unwrap();
     let lattice = Lattice::new(&geometry, &GeometryLimits::default()).unwrap();
     let system = VlmSystem::new(lattice, 0.0).unwrap();
+    // 60 % of the span below the tether point, 30 % of the local chord
+    // (chord 1.24 m there, leading edge at 0.4 − 0.31 = 0.09 m).
     let cm = Vec3::new(0.462, 4.8, 0.0);
     Problem {
         sail: SailBody {
@@ -65,55 +104,852 @@ fn reference_problem(control: ControlMode) -> Problem {
         })),
         balloon: BalloonSpec {
             mass: BalloonMass::FloatAltitude(35_000.0),
-            volume_m3: 4.0 / 3.0 * std::f64::consts::PI * 50f64.powi(3),
+            volume_m3: sphere_volume(50.0),
             drag_coefficient: 0.47,
         },
         tether_length_m: 15_000.0,
-        wind: WindProfile::new(
-            vec![
-                WindRow {
-                    altitude_m: 20_000.0,
-                    east_mps: 10.0,
-                    north_mps: 0.0,
-                },
-                WindRow {
-                    altitude_m: 35_000.0,
-                    east_mps: 30.0,
-                    north_mps: 0.0,
-                },
-            ],
-            100,
-        )
-        .unwrap(),
+        wind: shear_wind([1.0, 0.0], 10.0, 30.0),
         control,
         gravity: GravityModel::default(),
     }
 }
 
+/// The reference design with its centre of mass moved (the lattice's
+/// moment reference moves with it).
+fn with_center_of_mass(mut p: Problem, cm: Vec3) -> Problem {
+    p.sail.center_of_mass_m = cm;
+    if let SailAero::Lattice(l) = &mut p.aero {
+        l.center_of_mass_m = cm;
+    }
+    p
+}
+
+/// A sail for the 2-D limit of physics.md §8, with the `derivatives` model.
+///
+/// - No profile, induced or elevator drag and no side force: the only
+///   aerodynamic force is the lift, normal to the flow and to the span.
+/// - The tether point lies on the spanwise line through the CM (same
+///   chordwise x and normal z), `y_cm` from it; the reference span is
+///   `2·y_l` so that the stability analysis, which puts the derivative
+///   model's centre of lift at mid-span, uses the same `y_l` as the moments.
+/// - Pitch: Cm = −0.5·α − 1.0·δe about the CM; the tether, pulling along the
+///   span line through the CM, adds no moment about the span, so the
+///   elevator trims Cm = 0 and CL = 0.2 + 5.5·α is the lift at the commanded α.
+/// - Roll and yaw: the model's force acts at the CM with the model's moment
+///   about the CM (physics.md §5), so "the lift acts at `y_l`" means
+///   M_cm = (r_lift − r_cm) × F_lift. In geometry axes G (x aft, y root→tip,
+///   z normal) r_lift − r_cm = (y_l − y_cm)·ŷ and F_lift = q·S·CL·(−sin α, 0,
+///   cos α), so M_cm = q·S·CL·(y_l − y_cm)·(cos α, 0, sin α). The model's
+///   moments are AVL body axes (x forward = −x_G, z = −z_G):
+///   M_G = q·S·(−Cl·b, Cm·c, −Cn·b). Hence
+///   Cl = CL·cos α·(y_cm − y_l)/b and Cn = CL·sin α·(y_cm − y_l)/b,
+///   exact at the commanded α (the constants Cl0, Cn0 below); Cl > 0 for a
+///   centre of lift above the CM. (Cn is the part of the lift's moment that
+///   lies along the body normal when α ≠ 0: the moment of a force at a
+///   point of the span is along the flow, not along the chord.)
+fn two_d_problem(mass_kg: f64, y_cm: f64, y_l: f64, alpha_rad: f64, radius_m: f64) -> Problem {
+    let (cl0, cl_alpha) = (0.2, 5.5);
+    let cl = cl0 + cl_alpha * alpha_rad;
+    let span = 2.0 * y_l;
+    let arm = (y_cm - y_l) / span * cl;
+    let (sa, ca) = alpha_rad.sin_cos();
+    // d/dα of CL·cos α and CL·sin α: the centre of lift stays at y_l to
+    // first order about the commanded α (the stability derivatives see it).
+    let roll_alpha = (y_cm - y_l) / span * (cl_alpha * ca - cl * sa);
+    let yaw_alpha = (y_cm - y_l) / span * (cl_alpha * sa + cl * ca);
+    let (x, z) = (0.35, 0.02);
+    Problem {
+        sail: SailBody {
+            mass_kg,
+            center_of_mass_m: Vec3::new(x, y_cm, z),
+            tether_point_m: Vec3::new(x, 0.0, z),
+            cl_max: 1.0,
+            section_cl_max: 1.2,
+            elevator_limit_rad: 20f64.to_radians(),
+        },
+        aero: SailAero::Derivatives(DerivativeModel {
+            area_m2: 10.4,
+            chord_m: 1.3,
+            span_m: span,
+            cl0,
+            cl_alpha,
+            pitch_alpha: -0.5,
+            pitch_de: -1.0,
+            roll0: arm * ca - roll_alpha * alpha_rad,
+            roll_alpha,
+            yaw0: arm * sa - yaw_alpha * alpha_rad,
+            yaw_alpha,
+            ..Default::default()
+        }),
+        balloon: BalloonSpec {
+            mass: BalloonMass::FloatAltitude(35_000.0),
+            volume_m3: sphere_volume(radius_m),
+            drag_coefficient: 0.47,
+        },
+        tether_length_m: 15_000.0,
+        wind: shear_wind([1.0, 0.0], 10.0, 30.0),
+        control: ControlMode::Alpha(alpha_rad),
+        gravity: GravityModel::default(),
+    }
+}
+
+fn solve(p: &Problem) -> Equilibrium {
+    match p.solve(&SolverOptions::default()) {
+        Ok(e) => e,
+        Err(e) => panic!("no equilibrium: {e}"),
+    }
+}
+
+/// The thesis's O frame in east–north–up: x̂o along the wind at the balloon,
+/// ĵo up, k̂o = x̂o × ĵo (to the right looking downwind).
+fn o_frame(s: &State) -> (Vec3, Vec3, Vec3) {
+    let w = s.wind_balloon_mps;
+    let n = w[0].hypot(w[1]);
+    let x = Vec3::new(w[0] / n, w[1] / n, 0.0);
+    let y = Vec3::Z;
+    (x, y, x.cross(y))
+}
+
+/// Guidance: the tether force on the balloon across the wind, N.
+fn guidance_n(s: &State) -> f64 {
+    s.tension_on_balloon_n.dot(o_frame(s).2)
+}
+
+/// |a − b| ≤ tol·max(|a|, |b|, floor).
+fn close(a: f64, b: f64, tol: f64, floor: f64) -> bool {
+    (a - b).abs() <= tol * a.abs().max(b.abs()).max(floor)
+}
+
+/// The scaled unknowns of a state (state.rs: angles in rad, altitudes in km,
+/// tension in sail weights m·g0, drift in m/s), in the order of `UNKNOWNS`.
+fn scaled_unknowns(p: &Problem, s: &State) -> [f64; 11] {
+    let w = p.sail.mass_kg * G0_MPS2;
+    let t = s.tension_on_balloon_n;
+    [
+        s.theta_rad[0],
+        s.theta_rad[1],
+        s.theta_rad[2],
+        s.elevator_rad,
+        s.sail_altitude_m / 1000.0,
+        t.x / w,
+        t.y / w,
+        t.z / w,
+        s.drift_mps[0],
+        s.drift_mps[1],
+        s.balloon_altitude_m / 1000.0,
+    ]
+}
+
+// ---------------------------------------------------------------------------
+// 1. The 2-D limit
+// ---------------------------------------------------------------------------
+
 #[test]
-fn scratch_reference_design_converges() {
-    let p = reference_problem(ControlMode::LiftCoefficient(0.8));
-    let eq = p.solve(&SolverOptions::default());
-    match &eq {
-        Ok(e) => {
-            let s = &e.state;
-            println!("{:?}", e.solver);
+fn in_the_two_dimensional_limit_guidance_and_vertical_load_follow_the_chapter_3_closed_forms() {
+    // (sail mass, y_cm, y_l): y_cm/y_l = 1.5 and 3, both well inside the
+    // taut-tether range at this lift.
+    for (mass, y_cm, y_l) in [(20.0, 4.8, 3.2), (8.0, 6.0, 2.0), (20.0, 6.0, 2.0)] {
+        for alpha_deg in [2.0f64, 6.0] {
+            // A 500 m balloon: its drift is ~1 % of the sail's airspeed, so
+            // the sail's wind frame is within ~0.01 rad of O. (A 2000 m one
+            // floats ~2.8e8 kg, and its buoyancy residual, scaled by a 200 N
+            // sail weight, cannot reach 1e-9 in f64: the solver stalls at ~1e-8.)
+            let p = two_d_problem(mass, y_cm, y_l, alpha_deg.to_radians(), 500.0);
+            let eq = solve(&p);
+            let s = &eq.state;
+            let drift = s.drift_mps[0].hypot(s.drift_mps[1]);
+            assert!(
+                drift < 0.015 * s.airspeed_mps,
+                "drift {drift} m/s is not negligible"
+            );
+            assert!(s.loads.cd == 0.0 && s.loads.cy == 0.0);
+
+            let (area, _, _) = p.aero.reference();
+            let lift = s.dynamic_pressure_pa * s.loads.cl * area;
+            let weight = p.sail.mass_kg * p.gravity.gravity_mps2(s.sail_altitude_m);
+            let r = y_l / y_cm;
+            let t_zo = lift * (1.0 - (lift / weight * r).powi(2)).sqrt();
+            let t_yo = weight - lift * lift / weight * r;
+
+            let t = s.tension_on_balloon_n;
+            let (_, _, ko) = o_frame(s);
+            let guidance = t.dot(ko);
+            // The tether force on the balloon points down: −T_y is the vertical load.
+            let vertical_load = -t.z;
             println!(
-                "theta {:?} de {} alpha {} beta {} hS {} hB {} T {:?} drift {:?} q {} CL {} V {}",
-                s.theta_rad.map(f64::to_degrees),
-                s.elevator_rad.to_degrees(),
-                s.alpha_rad.to_degrees(),
-                s.beta_rad.to_degrees(),
+                "m {mass} y_cm/y_l {:.2} α {alpha_deg}°: L {lift:.4} W {weight:.4} guidance {guidance:.5} vs T_zo {t_zo:.5} ({:+.2e}); load {vertical_load:.6} vs T_yo {t_yo:.6} ({:+.2e}); drift {drift:.4}",
+                1.0 / r,
+                guidance / t_zo - 1.0,
+                vertical_load / t_yo - 1.0
+            );
+            assert!(
+                close(guidance, t_zo, 5e-3, 0.0),
+                "guidance {guidance} vs {t_zo}"
+            );
+            assert!(
+                close(vertical_load, t_yo, 5e-3, 0.0),
+                "vertical load {vertical_load} vs {t_yo}"
+            );
+
+            // Tighter, in the sail's own wind frame (horizontal, along the
+            // sail's air velocity, recomputed here): there the closed form is
+            // exact, the O frame differing only by the drift angle ψ.
+            let va = s.sail_air_velocity_mps;
+            let n = va[0].hypot(va[1]);
+            let xw = Vec3::new(va[0] / n, va[1] / n, 0.0);
+            let kw = xw.cross(Vec3::Z);
+            assert!(close(t.dot(kw), t_zo, 1e-7, 0.0), "{} vs {t_zo}", t.dot(kw));
+            assert!(
+                t.dot(xw).abs() < 1e-7 * t_zo,
+                "along-flow tension {}",
+                t.dot(xw)
+            );
+            assert!(close(vertical_load, t_yo, 1e-7, 0.0));
+            // Guidance to the right of the wind at positive lift (geometry +z).
+            assert!(guidance > 0.0);
+
+            // The span's tilt from the vertical: sin θx = (y_l/y_cm)·L/W.
+            // Span direction tether → tip is geometry +y, body −y.
+            let span_down = s.body_to_enu.apply(Vec3::new(0.0, -1.0, 0.0));
+            let tilt = (-span_down.z).clamp(-1.0, 1.0).acos();
+            let expected = (r * lift / weight).asin();
+            assert!(
+                (tilt - expected).abs() < 1e-7,
+                "tilt {} vs {}",
+                tilt.to_degrees(),
+                expected.to_degrees()
+            );
+            // The span leans across the flow, not along it (no drag to swing it).
+            assert!(span_down.dot(xw).abs() < 1e-7);
+            assert!(s.beta_rad.abs() < 1e-7, "β {}", s.beta_rad);
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// 3. Control modes
+// ---------------------------------------------------------------------------
+
+fn assert_same_state(a: &State, b: &State, tol: f64) {
+    for i in 0..3 {
+        assert!(
+            close(a.theta_rad[i], b.theta_rad[i], tol, 1e-2),
+            "θ{i}: {} vs {}",
+            a.theta_rad[i],
+            b.theta_rad[i]
+        );
+    }
+    assert!(close(a.elevator_rad, b.elevator_rad, tol, 1e-2));
+    assert!(close(a.alpha_rad, b.alpha_rad, tol, 1e-2));
+    assert!(close(a.sail_altitude_m, b.sail_altitude_m, tol, 0.0));
+    assert!(close(a.balloon_altitude_m, b.balloon_altitude_m, tol, 0.0));
+    let (ta, tb) = (a.tension_on_balloon_n, b.tension_on_balloon_n);
+    assert!(close(ta.norm(), tb.norm(), tol, 0.0));
+    assert!((ta - tb).norm() <= tol * ta.norm(), "{ta:?} vs {tb:?}");
+    for i in 0..2 {
+        assert!(close(a.drift_mps[i], b.drift_mps[i], tol, 1e-2));
+    }
+    assert!(close(a.loads.cl, b.loads.cl, tol, 0.0));
+}
+
+#[test]
+fn solving_by_alpha_by_the_elevator_it_returns_and_by_the_cl_it_returns_gives_one_state() {
+    let by_alpha = solve(&reference_problem(ControlMode::Alpha(6f64.to_radians())));
+    let a = &by_alpha.state;
+    assert!((a.alpha_rad - 6f64.to_radians()).abs() < 1e-9);
+    let by_elevator = solve(&reference_problem(ControlMode::Elevator(a.elevator_rad)));
+    let by_cl = solve(&reference_problem(ControlMode::LiftCoefficient(a.loads.cl)));
+    println!(
+        "α 6°: δe {:.6}°, CL {:.6}; by δe: α {:.9}°, by CL: α {:.9}°",
+        a.elevator_rad.to_degrees(),
+        a.loads.cl,
+        by_elevator.state.alpha_rad.to_degrees(),
+        by_cl.state.alpha_rad.to_degrees()
+    );
+    assert_same_state(a, &by_elevator.state, 1e-6);
+    assert_same_state(a, &by_cl.state, 1e-6);
+}
+
+// ---------------------------------------------------------------------------
+// 4. Sweep
+// ---------------------------------------------------------------------------
+
+#[test]
+fn an_alpha_sweep_up_to_cl_max_is_smooth_and_guidance_grows_with_diminishing_returns() {
+    let step = 0.5f64.to_radians();
+    let mut points = Vec::new(); // (α, CL, guidance, θx, tension, δe)
+    for k in 0.. {
+        let alpha = k as f64 * step;
+        let eq = solve(&reference_problem(ControlMode::Alpha(alpha)));
+        let s = &eq.state;
+        if s.loads.cl > 1.0 {
+            break;
+        }
+        assert!(!eq.flags.stall && !eq.flags.elevator_saturated);
+        points.push((
+            alpha,
+            s.loads.cl,
+            guidance_n(s),
+            s.theta_rad[0],
+            s.tension_on_balloon_n.norm(),
+            s.elevator_rad,
+        ));
+    }
+    for p in &points {
+        println!(
+            "α {:5.2}° CL {:.4} guidance {:8.4} N θx {:7.3}° |T| {:.3} δe {:7.3}°",
+            p.0.to_degrees(),
+            p.1,
+            p.2,
+            p.3.to_degrees(),
+            p.4,
+            p.5.to_degrees()
+        );
+    }
+    assert!(
+        points.len() >= 15,
+        "only {} points below CL_max",
+        points.len()
+    );
+    assert!(points[0].1 > 0.0, "the cambered sail lifts at α = 0");
+    // Smooth: second differences of every quantity small against its range.
+    let series: [(&str, fn(&(f64, f64, f64, f64, f64, f64)) -> f64); 5] = [
+        ("CL", |p| p.1),
+        ("guidance", |p| p.2),
+        ("θx", |p| p.3),
+        ("tension", |p| p.4),
+        ("δe", |p| p.5),
+    ];
+    for (name, f) in series {
+        let v: Vec<f64> = points.iter().map(f).collect();
+        let range = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+            - v.iter().cloned().fold(f64::INFINITY, f64::min);
+        let first: Vec<f64> = v.windows(2).map(|w| w[1] - w[0]).collect();
+        for (i, w) in v.windows(3).enumerate() {
+            let d2 = w[2] - 2.0 * w[1] + w[0];
+            assert!(
+                d2.abs() < 0.02 * range,
+                "{name} jumps at point {}: second difference {d2} against a range of {range}",
+                i + 1
+            );
+        }
+        // No sign change of the first difference (monotonic) except for
+        // the tension, which need not be.
+        if name != "tension" {
+            assert!(
+                first.iter().all(|d| d.signum() == first[0].signum()),
+                "{name} is not monotonic: {first:?}"
+            );
+        }
+    }
+    // Guidance: positive, increasing in CL, with decreasing increments per
+    // unit CL (concave in CL).
+    let slopes: Vec<f64> = points
+        .windows(2)
+        .map(|w| (w[1].2 - w[0].2) / (w[1].1 - w[0].1))
+        .collect();
+    println!("d(guidance)/dCL: {slopes:?}");
+    assert!(points.iter().all(|p| p.2 > 0.0));
+    assert!(slopes.iter().all(|s| *s > 0.0));
+    for w in slopes.windows(2) {
+        assert!(w[1] < w[0], "guidance is not concave in CL: {slopes:?}");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// 5. Bad and impossible inputs
+// ---------------------------------------------------------------------------
+
+fn solve_err(p: &Problem) -> EquilibriumError {
+    match p.solve(&SolverOptions::default()) {
+        Ok(e) => panic!("an answer where an error was expected: {:?}", e.state),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn a_cl_above_cl_max_is_refused_as_unreachable() {
+    for cl in [1.2, -1.01] {
+        let e = solve_err(&reference_problem(ControlMode::LiftCoefficient(cl)));
+        assert!(
+            matches!(
+                &e,
+                EquilibriumError::Invalid {
+                    field: "control.value",
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("unreachable"), "{e}");
+    }
+}
+
+#[test]
+fn a_float_altitude_outside_the_standard_atmosphere_is_refused() {
+    for h in [90_000.0, -100.0, f64::NAN] {
+        let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+        p.balloon.mass = BalloonMass::FloatAltitude(h);
+        let e = solve_err(&p);
+        assert!(
+            matches!(
+                &e,
+                EquilibriumError::Invalid {
+                    field: "balloon.float_altitude_m",
+                    ..
+                }
+            ),
+            "{h}: {e:?}"
+        );
+    }
+    // Inside the atmosphere but with the sail below sea level.
+    let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    p.balloon.mass = BalloonMass::FloatAltitude(10_000.0);
+    assert!(matches!(
+        solve_err(&p),
+        EquilibriumError::Invalid {
+            field: "balloon.float_altitude_m",
+            ..
+        }
+    ));
+}
+
+#[test]
+fn a_sail_without_mass_is_refused() {
+    for m in [0.0, -5.0, f64::INFINITY] {
+        let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+        p.sail.mass_kg = m;
+        let e = solve_err(&p);
+        assert!(
+            matches!(
+                &e,
+                EquilibriumError::Invalid {
+                    field: "sail.mass_kg",
+                    ..
+                }
+            ),
+            "{m}: {e:?}"
+        );
+    }
+}
+
+#[test]
+fn without_a_wind_difference_the_sail_has_no_airspeed_and_no_answer_is_made_up() {
+    let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    p.wind = shear_wind([1.0, 0.0], 20.0, 20.0);
+    let e = solve_err(&p);
+    assert!(
+        matches!(&e, EquilibriumError::Aero(m) if m.contains("wind difference")),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn a_balloon_too_small_to_float_is_refused() {
+    // 10 m radius: ρ(35 km)·V = 35 kg cannot carry a 50 kg sail.
+    let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    p.balloon.volume_m3 = sphere_volume(10.0);
+    let e = solve_err(&p);
+    assert!(matches!(e, EquilibriumError::NoFloat(_)), "{e:?}");
+    // A given mass that sinks even with the sail on the ground
+    // (ρ(15 km)·V ≈ 102 t).
+    let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    p.balloon.mass = BalloonMass::Given(200_000.0);
+    let e = solve_err(&p);
+    assert!(matches!(e, EquilibriumError::NoFloat(_)), "{e:?}");
+    // A given mass so light it would rise above 86 km (ρ(86 km)·V ≈ 7 t).
+    let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    p.balloon.mass = BalloonMass::Given(1.0);
+    p.balloon.volume_m3 = 1e9;
+    let e = solve_err(&p);
+    assert!(matches!(e, EquilibriumError::NoFloat(_)), "{e:?}");
+}
+
+#[test]
+fn a_solve_cut_short_reports_non_convergence_with_its_residuals() {
+    let p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    let options = SolverOptions {
+        max_iterations: 1,
+        continuation_steps: 0,
+        ..SolverOptions::default()
+    };
+    match p.solve(&options) {
+        Err(EquilibriumError::NotConverged {
+            reason,
+            iterations,
+            residual_norm,
+            residuals,
+        }) => {
+            assert_eq!(reason, StopReason::MaxIterations);
+            assert_eq!(iterations, 1);
+            assert_eq!(residuals.len(), 11);
+            assert!(residual_norm > 1e-9 && residual_norm.is_finite());
+            let largest = residuals.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+            assert_eq!(largest, residual_norm);
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_lift_the_hanging_tether_cannot_hold_never_yields_a_pushing_tether() {
+    // The 2-D sail with y_cm/y_l = 3, 50 g: at the 20 km conditions of the
+    // start the closed form wants T_yo = W − (L²/W)(y_l/y_cm) far below zero
+    // (L ≈ 140 N against W ≈ 0.5 N). The straight-tether model has no pushing
+    // state: either the solver finds an equilibrium with the sail risen into
+    // thin, slow air on a taut tether, or it reports a typed failure.
+    let p = two_d_problem(0.05, 6.0, 2.0, 6f64.to_radians(), 50.0);
+    let weight = 0.05 * p.gravity.gravity_mps2(20_000.0);
+    let q20 = 0.5 * 0.088910 * 20.0f64.powi(2);
+    let lift = q20 * (0.2 + 5.5 * 6f64.to_radians()) * 10.4;
+    assert!(weight - lift * lift / weight / 3.0 < 0.0);
+    match p.solve(&SolverOptions::default()) {
+        Ok(eq) => {
+            let s = &eq.state;
+            println!(
+                "taut: sail at {:.1} m, balloon at {:.1} m, T {:?}, q {:.5} Pa",
                 s.sail_altitude_m,
                 s.balloon_altitude_m,
                 s.tension_on_balloon_n,
-                s.drift_mps,
-                s.dynamic_pressure_pa,
-                s.loads.cl,
-                s.airspeed_mps
+                s.dynamic_pressure_pa
+            );
+            assert!(s.tension_on_balloon_n.z < 0.0, "pushing tether {s:?}");
+            assert!(s.sail_altitude_m < s.balloon_altitude_m);
+            let lift = s.dynamic_pressure_pa * s.loads.cl * 10.4;
+            let w = s.sail_weight_n;
+            assert!(close(
+                -s.tension_on_balloon_n.z,
+                w - lift * lift / w / 3.0,
+                1e-6,
+                0.0
+            ));
+        }
+        Err(
+            e @ (EquilibriumError::SlackTether { .. }
+            | EquilibriumError::NotConverged { .. }
+            | EquilibriumError::SailAboveBalloon),
+        ) => println!("{e}"),
+        Err(e) => panic!("unexpected error {e:?}"),
+    }
+}
+
+// ---------------------------------------------------------------------------
+// 6. Invariants
+// ---------------------------------------------------------------------------
+
+#[test]
+fn every_scaled_residual_vanishes_at_the_returned_state() {
+    for control in [
+        ControlMode::LiftCoefficient(0.8),
+        ControlMode::Alpha(3f64.to_radians()),
+        ControlMode::Elevator(-4f64.to_radians()),
+    ] {
+        let p = reference_problem(control);
+        let eq = solve(&p);
+        let x = scaled_unknowns(&p, &eq.state);
+        let s = p.evaluate(&x, eq.balloon_mass_kg).unwrap();
+        let worst = s.residuals.iter().fold(0.0f64, |m, r| m.max(r.abs()));
+        println!(
+            "{control:?}: largest residual {worst:e} (reported {:e})",
+            eq.solver.residual_norm
+        );
+        assert!(worst <= 1e-9, "{:?}", s.residuals);
+        assert!(eq.solver.residual_norm <= 1e-9);
+        assert!(eq.solver.converged);
+        // The re-evaluated state is the returned one.
+        assert!((s.tension_on_balloon_n - eq.state.tension_on_balloon_n).norm() < 1e-9);
+        assert_eq!(s.loads.cl, eq.state.loads.cl);
+    }
+}
+
+#[test]
+fn every_balance_holds_when_written_out_again_at_the_returned_state() {
+    let p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    let eq = solve(&p);
+    let s = &eq.state;
+    let g = GravityModel::default();
+    let t = s.tension_on_balloon_n;
+    let h_b = s.balloon_altitude_m;
+    let rho_b = sailtrim_physics::atmosphere::us76(h_b)
+        .unwrap()
+        .density_kg_m3;
+    // Balloon, vertical: buoyancy against the tether's pull.
+    let buoyancy = (rho_b * p.balloon.volume_m3 - eq.balloon_mass_kg) * g.gravity_mps2(h_b);
+    assert!(close(buoyancy, -t.z, 1e-8, 0.0), "{buoyancy} vs {}", -t.z);
+    // Balloon, horizontal: K·V·|V| = T_h with K = ½πC_Dρ R², R = 50 m.
+    let k = 0.5 * std::f64::consts::PI * 0.47 * rho_b * 50.0 * 50.0;
+    let v = s.drift_mps;
+    let speed = v[0].hypot(v[1]);
+    let th = t.x.hypot(t.y);
+    assert!(close(k * v[0] * speed, t.x, 1e-8, th));
+    assert!(close(k * v[1] * speed, t.y, 1e-8, th));
+    // Sail: weight + aerodynamic force = tether force on the balloon (E frame).
+    let weight = Vec3::new(0.0, 0.0, -50.0 * g.gravity_mps2(s.sail_altitude_m));
+    let f = s.aero_force_enu_n + weight;
+    assert!((f - t).norm() < 1e-8 * t.norm(), "{f:?} vs {t:?}");
+    // Airspeed: the balloon's ground velocity minus the wind at the sail.
+    let wb = p.wind.at(h_b).velocity_mps;
+    let ws = p.wind.at(s.sail_altitude_m).velocity_mps;
+    let va = [wb[0] + v[0] - ws[0], wb[1] + v[1] - ws[1]];
+    let rho_s = sailtrim_physics::atmosphere::us76(s.sail_altitude_m)
+        .unwrap()
+        .density_kg_m3;
+    assert!(close(
+        s.dynamic_pressure_pa,
+        0.5 * rho_s * (va[0] * va[0] + va[1] * va[1]),
+        1e-12,
+        0.0
+    ));
+    // Tether: straight from the balloon to the tether point, along T.
+    let arm = p.sail.tether_point_m - p.sail.center_of_mass_m;
+    let arm_body = Vec3::new(-arm.x, -arm.y, arm.z);
+    let h_t = s.sail_altitude_m + s.body_to_enu.apply(arm_body).z;
+    assert!(close(h_b - h_t, 15_000.0 * (-t.z) / t.norm(), 1e-9, 0.0));
+    // The tether point is above the CM (the sail hangs).
+    assert!(h_t > s.sail_altitude_m + 4.0);
+}
+
+/// The state of `s` in its own O frame: (guidance, along-wind pull, up pull,
+/// cross-wind drift, along-wind drift).
+fn o_components(s: &State) -> [f64; 5] {
+    let (xo, yo, ko) = o_frame(s);
+    let t = s.tension_on_balloon_n;
+    let d = Vec3::new(s.drift_mps[0], s.drift_mps[1], 0.0);
+    [t.dot(ko), t.dot(xo), t.dot(yo), d.dot(ko), d.dot(xo)]
+}
+
+#[test]
+fn wind_towards_the_west_or_the_north_gives_the_same_answer_turned_with_it() {
+    let east = solve(&reference_problem(ControlMode::LiftCoefficient(0.8)));
+    let e = &east.state;
+    let ground_e = [
+        e.wind_balloon_mps[0] + e.drift_mps[0],
+        e.wind_balloon_mps[1] + e.drift_mps[1],
+    ];
+    for (heading, turn) in [
+        ([-1.0, 0.0], [[-1.0, 0.0], [0.0, -1.0]]),
+        ([0.0, 1.0], [[0.0, -1.0], [1.0, 0.0]]),
+    ] {
+        let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+        p.wind = shear_wind(heading, 10.0, 30.0);
+        let turned = solve(&p);
+        let w = &turned.state;
+        let (a, b) = (o_components(e), o_components(w));
+        println!("heading {heading:?}: O components {b:?} (east {a:?})");
+        for i in 0..5 {
+            assert!(
+                close(a[i], b[i], 1e-7, 1e-3),
+                "component {i}: {} vs {}",
+                a[i],
+                b[i]
             );
         }
-        Err(e) => println!("error {e:?}"),
+        assert!(close(guidance_n(e).abs(), guidance_n(w).abs(), 1e-7, 0.0));
+        // Same side of the wind (to its right): the sail is the same sail.
+        assert!(guidance_n(w) > 0.0);
+        // Ground velocity turned with the wind.
+        let ground = [
+            w.wind_balloon_mps[0] + w.drift_mps[0],
+            w.wind_balloon_mps[1] + w.drift_mps[1],
+        ];
+        for (i, row) in turn.iter().enumerate() {
+            let expected = row[0] * ground_e[0] + row[1] * ground_e[1];
+            assert!(
+                close(ground[i], expected, 1e-7, 1e-3),
+                "{ground:?} vs {ground_e:?}"
+            );
+        }
+        assert!(close(w.sail_altitude_m, e.sail_altitude_m, 1e-9, 0.0));
+        assert!(close(w.balloon_altitude_m, e.balloon_altitude_m, 1e-9, 0.0));
+        for i in 0..3 {
+            assert!(close(w.theta_rad[i], e.theta_rad[i], 1e-7, 1e-2));
+        }
+        assert!(close(w.elevator_rad, e.elevator_rad, 1e-7, 1e-2));
     }
-    assert!(eq.is_ok());
+    // Wind towards the east: the sail steers to the south (right of the wind).
+    assert!(ground_e[1] < -1.0, "{ground_e:?}");
+}
+
+#[test]
+fn a_stronger_shear_gives_more_guidance() {
+    let mut last = 0.0;
+    for high in [26.0, 30.0, 34.0, 38.0] {
+        let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+        p.wind = shear_wind([1.0, 0.0], 10.0, high);
+        let s = solve(&p).state;
+        let g = guidance_n(&s);
+        println!(
+            "wind at 35 km {high} m/s: guidance {g:.4} N, q {:.4} Pa",
+            s.dynamic_pressure_pa
+        );
+        assert!(g > last * 1.05, "{g} after {last}");
+        last = g;
+    }
+}
+
+// ---------------------------------------------------------------------------
+// 7. Stability
+// ---------------------------------------------------------------------------
+
+fn stability_of(p: &Problem) -> (Equilibrium, Stability) {
+    let eq = solve(p);
+    let st = stability::analyze(p, &eq).unwrap();
+    (eq, st)
+}
+
+#[test]
+fn the_full_and_closed_form_static_margins_agree_on_the_reference_design() {
+    let p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    let (_, st) = stability_of(&p);
+    println!(
+        "SM full {:.5}, closed form {:.5}, x_np {:.5}, x_eff {:.5}, y_l {:.5}, stable {}",
+        st.static_margin,
+        st.closed_form_static_margin,
+        st.neutral_point_x_m,
+        st.effective_pivot_x_m,
+        st.lift_arm_m,
+        st.stable
+    );
+    assert!(st.static_margin > 0.0 && st.closed_form_static_margin > 0.0 && st.stable);
+    assert!((st.static_margin - st.closed_form_static_margin).abs() < 0.01);
+    // The closed form's ingredients, recomputed: x_eff and the margin in the
+    // mean aerodynamic chord of the 1.6/1.0 m wing.
+    let r = st.lift_arm_m / 4.8;
+    let x_eff = (1.0 - r) * 0.4 + r * 0.462;
+    assert!((st.effective_pivot_x_m - x_eff).abs() < 1e-12);
+    let taper: f64 = 1.0 / 1.6;
+    let mac = 2.0 / 3.0 * 1.6 * (1.0 + taper + taper * taper) / (1.0 + taper);
+    let (_, chord, _) = p.aero.reference();
+    assert!(
+        (chord - mac).abs() < 1e-3,
+        "reference chord {chord} vs MAC {mac}"
+    );
+    assert!(close(
+        st.closed_form_static_margin,
+        (st.neutral_point_x_m - x_eff) / chord,
+        1e-12,
+        0.0
+    ));
+    // The centre of lift lies between the root and the tip, near mid-span.
+    assert!(st.lift_arm_m > 3.0 && st.lift_arm_m < 4.5);
+}
+
+#[test]
+fn moving_the_centre_of_mass_aft_past_the_tethered_limit_makes_the_sail_unstable() {
+    let base = reference_problem(ControlMode::LiftCoefficient(0.8));
+    let (_, st) = stability_of(&base);
+    let (x_t, y_cm) = (0.4, 4.8);
+    let y_l = st.lift_arm_m;
+    let limit = x_t + y_cm / y_l * (st.neutral_point_x_m - x_t);
+    let (_, chord, _) = base.aero.reference();
+    println!(
+        "CG limit {limit:.4} m (x_np {:.4}, y_l {y_l:.4})",
+        st.neutral_point_x_m
+    );
+    // Past the limit by a tenth of the chord: both margins negative, unstable.
+    let aft = with_center_of_mass(
+        reference_problem(ControlMode::LiftCoefficient(0.8)),
+        Vec3::new(limit + 0.1 * chord, y_cm, 0.0),
+    );
+    let (_, st_aft) = stability_of(&aft);
+    println!(
+        "x_cm {:.4}: SM full {:.5}, closed form {:.5}, stable {}",
+        limit + 0.1 * chord,
+        st_aft.static_margin,
+        st_aft.closed_form_static_margin,
+        st_aft.stable
+    );
+    assert!(st_aft.closed_form_static_margin < 0.0);
+    assert!(st_aft.static_margin < 0.0);
+    assert!(!st_aft.stable);
+    // The closed-form margin is linear in x_cm with slope −(y_l/y_cm)/c and
+    // vanishes at the limit (y_l and x_np shift a little with the trim).
+    let expected = -(y_l / y_cm) * 0.1;
+    assert!(
+        (st_aft.closed_form_static_margin - expected).abs() < 0.02,
+        "{} vs {expected}",
+        st_aft.closed_form_static_margin
+    );
+    // Aft of the neutral point but ahead of the tethered limit: unstable
+    // about the CM alone, stable on the tether (the margin and the flag agree).
+    let between = 0.5 * (st.neutral_point_x_m + limit);
+    let (_, st_between) = stability_of(&with_center_of_mass(
+        reference_problem(ControlMode::LiftCoefficient(0.8)),
+        Vec3::new(between, y_cm, 0.0),
+    ));
+    println!(
+        "x_cm {between:.4}: SM full {:.5}, closed form {:.5}, stable {}",
+        st_between.static_margin, st_between.closed_form_static_margin, st_between.stable
+    );
+    assert!(between > st_between.neutral_point_x_m + 0.02);
+    assert!(st_between.closed_form_static_margin > 0.0);
+    assert!(st_between.static_margin > 0.0);
+    assert!(st_between.stable);
+    // Just either side of the limit (±5 % of the chord): the sign flips there.
+    for (dx, stable) in [(-0.05, true), (0.05, false)] {
+        let (_, st_near) = stability_of(&with_center_of_mass(
+            reference_problem(ControlMode::LiftCoefficient(0.8)),
+            Vec3::new(limit + dx * chord, y_cm, 0.0),
+        ));
+        assert_eq!(st_near.stable, stable, "{dx}: {st_near:?}");
+        assert_eq!(st_near.static_margin > 0.0, stable, "{dx}: {st_near:?}");
+        assert_eq!(
+            st_near.closed_form_static_margin > 0.0,
+            stable,
+            "{dx}: {st_near:?}"
+        );
+    }
+    // Ahead of the limit and of the neutral point: stable.
+    let fore = with_center_of_mass(
+        reference_problem(ControlMode::LiftCoefficient(0.8)),
+        Vec3::new(x_t, y_cm, 0.0),
+    );
+    let (_, st_fore) = stability_of(&fore);
+    assert!(st_fore.static_margin > 0.0 && st_fore.closed_form_static_margin > 0.0);
+    assert!(st_fore.stable);
+}
+
+#[test]
+fn in_the_two_dimensional_limit_the_full_model_margin_is_the_tether_corrected_closed_form() {
+    // The 2-D sail with the tether point ahead of or behind the CM and
+    // Cm_α about the CM = CL_α·(x_cm − x_np)/c, x_np = 0.55 m. The first
+    // case is the telling one: the CM lies aft of the neutral point (unstable
+    // about the CM) but the pivot x_eff lies ahead of it (stable on the tether).
+    let (x_np, chord) = (0.55, 1.3);
+    let (y_cm, y_l) = (4.8, 3.2);
+    for (x_t, x_cm) in [(0.2, 0.6), (0.4, 0.6), (0.5, 0.6), (0.7, 0.6), (0.8, 0.6)] {
+        let mut p = two_d_problem(20.0, y_cm, y_l, 6f64.to_radians(), 500.0);
+        p.sail.tether_point_m = Vec3::new(x_t, 0.0, 0.0);
+        p.sail.center_of_mass_m = Vec3::new(x_cm, y_cm, 0.0);
+        if let SailAero::Derivatives(d) = &mut p.aero {
+            d.chord_m = chord;
+            d.pitch_alpha = d.cl_alpha * (x_cm - x_np) / chord;
+        }
+        let (_, st) = stability_of(&p);
+        let r = y_l / y_cm;
+        let x_eff = (1.0 - r) * x_t + r * x_cm;
+        let expected = (x_np - x_eff) / chord;
+        println!(
+            "x_T {x_t} x_cm {x_cm}: SM full {:.5}, closed form {expected:.5} (reported {:.5}), about the CM {:.5}, stable {}",
+            st.static_margin,
+            st.closed_form_static_margin,
+            (x_np - x_cm) / chord,
+            st.stable
+        );
+        assert!(
+            (st.neutral_point_x_m - x_np).abs() < 1e-6,
+            "x_np {}",
+            st.neutral_point_x_m
+        );
+        assert!((st.lift_arm_m - y_l).abs() < 1e-12);
+        assert!((st.closed_form_static_margin - expected).abs() < 1e-6);
+        // The closed form neglects the fore–aft lean of the span, atan(Δx/y_cm):
+        // a second-order difference, 0.007 c at Δx = 0.4 m.
+        assert!(
+            (st.static_margin - expected).abs() < 0.01,
+            "full {} vs closed form {expected}",
+            st.static_margin
+        );
+        assert_eq!(st.stable, expected > 0.0);
+    }
 }

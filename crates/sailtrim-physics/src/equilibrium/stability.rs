@@ -5,7 +5,10 @@
 //!   thesis eq 3.23): the sail pitches as if pivoted at
 //!   `x_eff = (1 − y_l/y_cm)·x_T + (y_l/y_cm)·x_cm`, and `SM = (x_np − x_eff)/c`;
 //! - the full-model margin from the derivative of the total pitching moment
-//!   (aerodynamic + tether) about the centre of mass with respect to α.
+//!   (aerodynamic + tether) about the centre of mass with respect to α, with
+//!   the sail's roll and yaw left to re-trim (the Schur complement of the
+//!   attitude stiffness on the pitch axis): in the 2-D limit this is the
+//!   closed form's pivot at `x_eff`.
 //!
 //! The full-model derivatives rotate the sail's attitude by a small angle
 //! while holding fixed: the tether force vector (magnitude and direction in
@@ -24,7 +27,8 @@ pub struct Stability {
     pub static_margin: f64,
     /// (x_np − x_eff)/c of physics.md §8; > 0 stable.
     pub closed_form_static_margin: f64,
-    /// d(total pitching moment)/dα / (q S c), per rad, total moment about the CM.
+    /// d(total pitching moment)/dα / (q S c), per rad, total moment about the
+    /// CM, roll and yaw re-trimmed.
     pub cm_alpha_per_rad: f64,
     /// dCL/dα of the aerodynamics at the trim, per rad.
     pub cl_alpha_per_rad: f64,
@@ -84,10 +88,15 @@ pub fn analyze(problem: &Problem, eq: &Equilibrium) -> Result<Stability, Equilib
         k[2][j] = d.z;
     }
     // Pitch: a rotation about geometry +y (body −y) raises α by the same angle.
-    let (mp, clp) = total_moment(problem, eq, &s.body_to_enu.mul(&Mat3::ry(-h)))?;
-    let (mm, clm) = total_moment(problem, eq, &s.body_to_enu.mul(&Mat3::ry(h)))?;
-    // The pitching moment about geometry +y is −(body y).
-    let cm_alpha = -(mp.y - mm.y) / (2.0 * h) / qsc;
+    let (_, clp) = total_moment(problem, eq, &s.body_to_enu.mul(&Mat3::ry(-h)))?;
+    let (_, clm) = total_moment(problem, eq, &s.body_to_enu.mul(&Mat3::ry(h)))?;
+    // The pitching moment about geometry +y is −(body y), so Cm_α = −K₁₁/(qSc)
+    // with everything else held. But the roll and yaw
+    // that a pitch rotation excites (the lift's arm along the span, the
+    // tether's along the chord) are stiff and re-trim: the pitch stiffness is
+    // the Schur complement of K on the span axis. With roll held instead the
+    // sail would pivot about its CM, not about x_eff (physics.md §8).
+    let cm_alpha = -pitch_stiffness(&k).unwrap_or(k[1][1]) / qsc;
     let cl_alpha = (clp - clm) / (2.0 * h);
     let eigen = Mat3Eigen::of(&k);
     let stable = eigen.iter().all(|e| e[0] > 0.0);
@@ -111,6 +120,21 @@ pub fn analyze(problem: &Problem, eq: &Equilibrium) -> Result<Stability, Equilib
         stiffness_eigenvalues: eigen,
         stable,
     })
+}
+
+/// K₁₁ − K₁ᵣ·K_rr⁻¹·K_r₁ (r: roll and yaw, axes 0 and 2): the pitch
+/// stiffness with roll and yaw in equilibrium; `None` if K_rr is singular.
+fn pitch_stiffness(k: &[[f64; 3]; 3]) -> Option<f64> {
+    let (a, b, c, d) = (k[0][0], k[0][2], k[2][0], k[2][2]);
+    let det = a * d - b * c;
+    if !(det.abs() > 1e-12 * (a.abs() + d.abs()).powi(2)) {
+        return None;
+    }
+    // Roll and yaw that cancel the roll and yaw moments of a unit pitch rotation.
+    let (u0, u1) = (k[0][1], k[2][1]);
+    let x0 = (d * u0 - b * u1) / det;
+    let x1 = (a * u1 - c * u0) / det;
+    Some(k[1][1] - (k[1][0] * x0 + k[1][2] * x1))
 }
 
 /// Neutral point of the aerodynamics alone: x where dCm/dα = 0.

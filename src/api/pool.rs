@@ -1,0 +1,121 @@
+//! The bounded solver pool: a fixed set of worker threads and a short queue.
+//! CPU-bound work never runs on the async runtime; admission is decided at
+//! once — when every worker and queue slot is taken the caller is told so
+//! (and answers 503), instead of piling requests up.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::sync::{Arc, Mutex};
+
+use tokio::sync::oneshot;
+
+type Job = Box<dyn FnOnce() + Send + 'static>;
+
+/// Why a job did not produce its result.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum PoolError {
+    #[error("every worker and queue slot is taken")]
+    Overloaded,
+    #[error("the job panicked")]
+    Panicked,
+    #[error("the pool is shut down")]
+    Closed,
+}
+
+/// A fixed pool of solver threads behind a bounded admission count.
+#[derive(Debug, Clone)]
+pub struct SolverPool {
+    sender: SyncSender<Job>,
+    admitted: Arc<AtomicUsize>,
+    running: Arc<AtomicUsize>,
+    workers: usize,
+    capacity: usize,
+}
+
+impl SolverPool {
+    /// `workers` threads and room for `queue` waiting jobs.
+    pub fn new(workers: usize, queue: usize) -> SolverPool {
+        let workers = workers.max(1);
+        let capacity = workers + queue;
+        let (sender, receiver) = sync_channel::<Job>(capacity);
+        let receiver = Arc::new(Mutex::new(receiver));
+        let running = Arc::new(AtomicUsize::new(0));
+        for k in 0..workers {
+            let receiver = Arc::clone(&receiver);
+            let running = Arc::clone(&running);
+            let spawned = std::thread::Builder::new()
+                .name(format!("solver-{k}"))
+                .spawn(move || worker(&receiver, &running));
+            if let Err(e) = spawned {
+                tracing::error!(error = %e, "could not start a solver thread");
+            }
+        }
+        SolverPool {
+            sender,
+            admitted: Arc::new(AtomicUsize::new(0)),
+            running,
+            workers,
+            capacity,
+        }
+    }
+
+    pub fn workers(&self) -> usize {
+        self.workers
+    }
+
+    /// Jobs admitted and not yet finished.
+    pub fn in_flight(&self) -> usize {
+        self.admitted.load(Ordering::SeqCst)
+    }
+
+    /// Jobs waiting for a worker.
+    pub fn queue_depth(&self) -> usize {
+        self.in_flight()
+            .saturating_sub(self.running.load(Ordering::SeqCst))
+    }
+
+    /// True when a new job would be refused.
+    pub fn is_full(&self) -> bool {
+        self.in_flight() >= self.capacity
+    }
+
+    /// Runs `f` on a worker and waits for its result without blocking the runtime.
+    pub async fn run<T, F>(&self, f: F) -> Result<T, PoolError>
+    where
+        T: Send + 'static,
+        F: FnOnce() -> T + Send + 'static,
+    {
+        let admitted = Arc::clone(&self.admitted);
+        if admitted.fetch_add(1, Ordering::SeqCst) >= self.capacity {
+            admitted.fetch_sub(1, Ordering::SeqCst);
+            return Err(PoolError::Overloaded);
+        }
+        let (tx, rx) = oneshot::channel();
+        let span = tracing::Span::current();
+        let job: Job = Box::new(move || {
+            let _entered = span.enter();
+            let result = catch_unwind(AssertUnwindSafe(f));
+            admitted.fetch_sub(1, Ordering::SeqCst);
+            let _ = tx.send(result.map_err(|_| PoolError::Panicked));
+        });
+        if self.sender.try_send(job).is_err() {
+            self.admitted.fetch_sub(1, Ordering::SeqCst);
+            return Err(PoolError::Overloaded);
+        }
+        rx.await.map_err(|_| PoolError::Closed)?
+    }
+}
+
+fn worker(receiver: &Mutex<Receiver<Job>>, running: &AtomicUsize) {
+    loop {
+        let job = match receiver.lock() {
+            Ok(r) => r.recv(),
+            Err(_) => return,
+        };
+        let Ok(job) = job else { return };
+        running.fetch_add(1, Ordering::SeqCst);
+        job();
+        running.fetch_sub(1, Ordering::SeqCst);
+    }
+}

@@ -1,0 +1,245 @@
+//! The handlers. Each hands its work to the solver pool through [`solve`]
+//! and never calls a solver on the async runtime.
+
+use std::time::{Duration, Instant};
+
+use axum::Json;
+use axum::extract::{Query, State};
+use axum::http::StatusCode;
+use axum::response::{IntoResponse, Response};
+use serde::{Deserialize, Serialize};
+
+use super::AppState;
+use super::extract::JsonBody;
+use super::pool::PoolError;
+use super::problem::{Problem, from_analysis};
+use crate::reference;
+use crate::wire::InputError;
+use crate::wire::analysis::{self, AnalysisRequest, AnalysisResponse};
+use crate::wire::atmosphere::{AtmosphereResponse, atmosphere};
+use crate::wire::estimate::{self, EstimateResponse};
+use crate::wire::vlm::{self, VlmRequest, VlmResponse};
+
+/// Runs `f` on the pool with the request's deadline; maps pool failures.
+async fn solve<T, F>(state: &AppState, f: F) -> Result<T, Problem>
+where
+    T: Send + 'static,
+    F: FnOnce(Instant) -> Result<T, Problem> + Send + 'static,
+{
+    let deadline = Instant::now() + Duration::from_secs_f64(state.config.deadline_s);
+    let seconds = state.config.deadline_s;
+    let result = state
+        .pool
+        .run(move || {
+            // A job that waited in the queue past its deadline is not started.
+            if Instant::now() >= deadline {
+                return Err(Problem::deadline(seconds));
+            }
+            f(deadline)
+        })
+        .await;
+    metrics::gauge!("solver_pool_queue_depth").set(state.pool.queue_depth() as f64);
+    match result {
+        Ok(r) => r,
+        Err(PoolError::Overloaded) => {
+            metrics::counter!("solver_pool_rejections_total").increment(1);
+            Err(Problem::overloaded(1))
+        }
+        Err(e) => {
+            tracing::error!(error = %e, "solver job failed");
+            Err(Problem::internal())
+        }
+    }
+}
+
+/// Full equilibrium analysis of one candidate.
+#[utoipa::path(
+    post, path = "/v1/analyze", tag = "analysis",
+    request_body(content = AnalysisRequest, description = "A design candidate", example = json!(crate::reference::analysis_request())),
+    responses(
+        (status = 200, description = "The equilibrium", body = AnalysisResponse),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request, or no equilibrium (with diagnostics)", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded: retry after `Retry-After` seconds", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "The solve passed the service's deadline", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn analyze(
+    State(state): State<AppState>,
+    JsonBody(request): JsonBody<AnalysisRequest>,
+) -> Result<Json<AnalysisResponse>, Problem> {
+    let limits = state.config.analysis_limits();
+    let deadline_s = state.config.deadline_s;
+    let response = solve(&state, move |deadline| {
+        let mut problem = request.to_problem(&limits).map_err(Problem::from)?;
+        if Instant::now() >= deadline {
+            return Err(Problem::deadline(deadline_s));
+        }
+        problem.options.deadline = Some(deadline);
+        let r = analysis::analyze(&problem).map_err(|e| from_analysis(e, deadline_s))?;
+        metrics::histogram!("solver_iterations").record(r.solver.iterations as f64);
+        Ok(r)
+    })
+    .await?;
+    Ok(Json(response))
+}
+
+/// The vortex-lattice method alone at one condition.
+#[utoipa::path(
+    post, path = "/v1/aero", tag = "analysis",
+    request_body(content = VlmRequest, description = "A geometry and a flow condition", example = json!(crate::reference::vlm_request())),
+    responses(
+        (status = 200, description = "Coefficients, derivatives and span loading", body = VlmResponse),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "Deadline exceeded", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn aero(
+    State(state): State<AppState>,
+    JsonBody(request): JsonBody<VlmRequest>,
+) -> Result<Json<VlmResponse>, Problem> {
+    let limits = state.config.analysis_limits().geometry;
+    let response = solve(&state, move |_| {
+        let problem = request.to_problem(&limits).map_err(Problem::from)?;
+        vlm::analyze(&problem, &request).map_err(Problem::from)
+    })
+    .await?;
+    Ok(Json(response))
+}
+
+/// The chapter-3 closed forms (no vortex lattice).
+#[utoipa::path(
+    post, path = "/v1/estimate", tag = "analysis",
+    request_body(content = AnalysisRequest, description = "A design candidate", example = json!(crate::reference::analysis_request())),
+    responses(
+        (status = 200, description = "Closed-form estimate", body = EstimateResponse),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "Deadline exceeded", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn estimate(
+    State(state): State<AppState>,
+    JsonBody(request): JsonBody<AnalysisRequest>,
+) -> Result<Json<EstimateResponse>, Problem> {
+    let limits = state.config.analysis_limits();
+    let response = solve(&state, move |_| {
+        estimate::estimate(&request, &limits).map_err(Problem::from)
+    })
+    .await?;
+    Ok(Json(response))
+}
+
+/// Query of the atmosphere endpoint.
+#[derive(Debug, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
+pub struct AtmosphereQuery {
+    /// Geometric altitude above mean sea level, 0–86 000 m.
+    altitude_m: Option<String>,
+}
+
+/// US Standard Atmosphere 1976 at one altitude.
+#[utoipa::path(
+    get, path = "/v1/atmosphere", tag = "reference",
+    params(AtmosphereQuery),
+    responses(
+        (status = 200, description = "Properties at the altitude", body = AtmosphereResponse),
+        (status = 422, description = "Missing or invalid altitude", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn atmosphere_at(
+    Query(q): Query<AtmosphereQuery>,
+) -> Result<Json<AtmosphereResponse>, Problem> {
+    let raw = q.altitude_m.ok_or_else(|| {
+        Problem::from(InputError::field(
+            "/altitude_m",
+            "the query parameter altitude_m (m, 0–86 000) is required",
+        ))
+    })?;
+    let value: f64 = raw.trim().parse().map_err(|_| {
+        Problem::from(InputError::field(
+            "/altitude_m",
+            format!("expected a number of metres, got \"{raw}\""),
+        ))
+    })?;
+    atmosphere(value, "/altitude_m")
+        .map(Json)
+        .map_err(Problem::from)
+}
+
+/// The built-in reference request, ready to POST to `/v1/analyze`.
+#[utoipa::path(
+    get, path = "/v1/examples/reference", tag = "reference",
+    responses((status = 200, description = "The reference design", body = AnalysisRequest))
+)]
+pub async fn reference_example() -> Json<AnalysisRequest> {
+    Json(reference::analysis_request())
+}
+
+/// Health status.
+#[derive(Debug, Serialize, utoipa::ToSchema)]
+pub struct Health {
+    pub status: String,
+}
+
+/// Alive.
+#[utoipa::path(get, path = "/healthz", tag = "operations", responses((status = 200, description = "The process is alive", body = Health)))]
+pub async fn healthz() -> Json<Health> {
+    Json(Health {
+        status: "ok".into(),
+    })
+}
+
+/// Ready to take work: not shutting down and the pool not full.
+#[utoipa::path(
+    get, path = "/readyz", tag = "operations",
+    responses(
+        (status = 200, description = "Ready", body = Health),
+        (status = 503, description = "Draining or saturated", body = Health),
+    )
+)]
+pub async fn readyz(State(state): State<AppState>) -> Response {
+    let draining = state.draining.load(std::sync::atomic::Ordering::SeqCst);
+    if draining || state.pool.is_full() {
+        let status = if draining { "draining" } else { "saturated" };
+        (
+            StatusCode::SERVICE_UNAVAILABLE,
+            Json(Health {
+                status: status.into(),
+            }),
+        )
+            .into_response()
+    } else {
+        Json(Health {
+            status: "ready".into(),
+        })
+        .into_response()
+    }
+}
+
+/// Prometheus metrics.
+#[utoipa::path(get, path = "/metrics", tag = "operations", responses((status = 200, description = "Prometheus text format", body = String, content_type = "text/plain")))]
+pub async fn metrics_text(State(state): State<AppState>) -> Response {
+    metrics::gauge!("solver_pool_queue_depth").set(state.pool.queue_depth() as f64);
+    metrics::gauge!("solver_pool_in_flight").set(state.pool.in_flight() as f64);
+    let body = super::metrics::handle()
+        .map(|h| h.render())
+        .unwrap_or_default();
+    (
+        [(
+            axum::http::header::CONTENT_TYPE,
+            "text/plain; version=0.0.4",
+        )],
+        body,
+    )
+        .into_response()
+}
