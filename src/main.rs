@@ -2,6 +2,7 @@
 //! runs a command, and maps failures to exit statuses (2: bad input, 3: no
 //! equilibrium, 1: the service could not run or is unhealthy).
 
+use std::io::Write;
 use std::time::Duration;
 
 use clap::Parser;
@@ -24,7 +25,10 @@ fn main() {
             }
         }
         Some(command) => match run(command) {
-            Ok(out) => println!("{out}"),
+            // A closed pipe (`| head`) is not an error worth a panic.
+            Ok(out) => {
+                let _ = writeln!(std::io::stdout(), "{out}");
+            }
             Err(e) => {
                 eprintln!("error: {e}");
                 std::process::exit(e.exit_code());

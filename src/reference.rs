@@ -114,18 +114,16 @@ pub fn analysis_request() -> AnalysisRequest {
         },
         tether: TetherDto { length_m: 15_000.0 },
         wind: WindDto {
-            profile: vec![
-                WindRowDto {
-                    altitude_m: 20_000.0,
-                    east_mps: 10.0,
+            // The linear shear of 10 m/s at 20 km to 30 m/s at 35 km, continued
+            // a kilometre beyond both so that the equilibrium stays inside the table.
+            profile: [19_000.0, 20_000.0, 35_000.0, 36_000.0]
+                .into_iter()
+                .map(|h| WindRowDto {
+                    altitude_m: h,
+                    east_mps: 10.0 + 20.0 * (h - 20_000.0) / 15_000.0,
                     north_mps: 0.0,
-                },
-                WindRowDto {
-                    altitude_m: 35_000.0,
-                    east_mps: 30.0,
-                    north_mps: 0.0,
-                },
-            ],
+                })
+                .collect(),
         },
         control: ControlDto {
             mode: ControlModeDto::Cl,

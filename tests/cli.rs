@@ -7,6 +7,9 @@ use std::process::{Command, Output, Stdio};
 
 use serde_json::Value;
 
+/// A named edit of the example request and the words its error must contain.
+type InvalidCase = (&'static str, fn(&mut Value), &'static [&'static str]);
+
 fn sailtrim(args: &[&str], stdin: Option<&str>) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_sailtrim"))
         .args(args)
@@ -351,8 +354,13 @@ fn the_balloon_balances_recomputed_from_the_analysis_fields_alone_hold() {
         f(&v, "/state/wind_at_balloon_mps/0"),
         f(&v, "/state/wind_at_balloon_mps/1"),
     ];
-    assert_eq!(wind_b, [30.0, 0.0]);
-    assert!((f(&v, "/drift/ground_velocity_east_mps") - (30.0 + drift[0])).abs() < 1e-12);
+    // The reference table is the linear shear 10 m/s (20 km) to 30 m/s (35 km), continued.
+    let expected_east = 10.0 + 20.0 * (h_b - 20_000.0) / 15_000.0;
+    assert!(
+        (wind_b[0] - expected_east).abs() < 1e-9 && wind_b[1] == 0.0,
+        "{wind_b:?}"
+    );
+    assert!((f(&v, "/drift/ground_velocity_east_mps") - (wind_b[0] + drift[0])).abs() < 1e-12);
     assert!((f(&v, "/drift/ground_velocity_north_mps") - -drift[1]).abs() < 1e-12);
     assert!(v["solver"]["converged"].as_bool().unwrap());
     assert!(f(&v, "/solver/residual_norm") <= 1e-9);
@@ -362,7 +370,7 @@ fn the_balloon_balances_recomputed_from_the_analysis_fields_alone_hold() {
 
 #[test]
 fn invalid_analysis_inputs_are_named_by_json_pointer_with_exit_status_2() {
-    let cases: [(&str, fn(&mut Value), &[&str]); 6] = [
+    let cases: [InvalidCase; 6] = [
         (
             "mass",
             |v| v["sail"]["mass_kg"] = Value::from(0.0),
@@ -440,8 +448,10 @@ fn an_analysis_without_an_equilibrium_exits_with_status_3_and_diagnostics() {
 
     // No wind difference between the sail and the balloon: no airspeed.
     let mut request = analysis_example();
-    request["wind"]["profile"][1]["east_mps"] = Value::from(10.0);
-    no_equilibrium(&analyze_file(&request, "calm"), &["wind difference"]);
+    for row in request["wind"]["profile"].as_array_mut().unwrap() {
+        row["east_mps"] = Value::from(10.0);
+    }
+    no_equilibrium(&analyze_file(&request, "calm"), &["no relative wind"]);
 
     // A balloon that cannot carry the sail.
     let mut request = analysis_example();

@@ -15,7 +15,7 @@ pub struct Problem {
     /// A URI reference naming the kind of problem (relative to this service).
     #[serde(rename = "type")]
     pub kind: String,
-    pub title: String,
+    pub title: &'static str,
     pub status: u16,
     pub detail: String,
     /// For invalid requests: each offending field by JSON pointer.
@@ -24,17 +24,22 @@ pub struct Problem {
     /// For a solve that found no equilibrium: the solver's diagnostics.
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(value_type = Option<Object>)]
-    pub diagnostics: Option<Map<String, Value>>,
+    pub diagnostics: Option<Box<Map<String, Value>>>,
     /// Seconds after which a retry may succeed (overload).
     #[serde(skip)]
     pub retry_after_s: Option<u64>,
 }
 
 impl Problem {
-    pub fn new(status: StatusCode, kind: &str, title: &str, detail: impl Into<String>) -> Problem {
+    pub fn new(
+        status: StatusCode,
+        kind: &str,
+        title: &'static str,
+        detail: impl Into<String>,
+    ) -> Problem {
         Problem {
             kind: format!("/problems/{kind}"),
-            title: title.into(),
+            title,
             status: status.as_u16(),
             detail: detail.into(),
             errors: Vec::new(),
@@ -127,7 +132,7 @@ pub fn from_analysis(e: AnalysisError, deadline_s: f64) -> Problem {
             message,
             diagnostics,
         } => Problem {
-            diagnostics: Some(diagnostics),
+            diagnostics: Some(Box::new(diagnostics)),
             ..Problem::new(
                 StatusCode::UNPROCESSABLE_ENTITY,
                 "no-equilibrium",

@@ -20,7 +20,7 @@ use sailtrim_physics::atmosphere::GravityModel;
 use sailtrim_physics::equilibrium::stability::{Stability, analyze as stability_of};
 use sailtrim_physics::equilibrium::{
     BalloonMass, BalloonSpec, ControlMode, DerivativeModel, Equilibrium, EquilibriumError,
-    LatticeAero, Problem, SailAero, SailBody, SolverOptions, UNKNOWNS,
+    LatticeAero, Problem, SailAero, SailBody, SolverOptions,
 };
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::vlm::VlmSystem;
@@ -795,7 +795,7 @@ fn no_equilibrium(e: EquilibriumError) -> AnalysisError {
             d.insert("reason".into(), Value::from(reason.to_string()));
             d.insert("iterations".into(), Value::from(*iterations));
             d.insert("residual_norm".into(), Value::from(*residual_norm));
-            let r: Map<String, Value> = UNKNOWNS
+            let r: Map<String, Value> = EQUATIONS
                 .iter()
                 .zip(residuals)
                 .map(|(n, v)| {
@@ -816,17 +816,23 @@ fn no_equilibrium(e: EquilibriumError) -> AnalysisError {
             d.insert("vertical_pull_n".into(), Value::from(*vertical_pull_n));
         }
         EquilibriumError::DeadlineExceeded { .. } => return AnalysisError::Deadline,
-        other => {
-            d.insert(
-                "reason".into(),
-                Value::from(
-                    format!("{other:?}")
-                        .split([' ', '(', '{'])
-                        .next()
-                        .unwrap_or("")
-                        .to_string(),
-                ),
-            );
+        EquilibriumError::Invalid { .. } => {
+            d.insert("reason".into(), Value::from("invalid_input"));
+        }
+        EquilibriumError::NoFloat(_) => {
+            d.insert("reason".into(), Value::from("balloon_cannot_float"));
+        }
+        EquilibriumError::Atmosphere(_) => {
+            d.insert("reason".into(), Value::from("outside_atmosphere"));
+        }
+        EquilibriumError::SailAboveBalloon => {
+            d.insert("reason".into(), Value::from("sail_above_balloon"));
+        }
+        EquilibriumError::Aero(_) => {
+            d.insert("reason".into(), Value::from("aerodynamics"));
+        }
+        EquilibriumError::NoRelativeWind => {
+            d.insert("reason".into(), Value::from("no_relative_wind"));
         }
     }
     AnalysisError::NoEquilibrium {
@@ -834,6 +840,21 @@ fn no_equilibrium(e: EquilibriumError) -> AnalysisError {
         diagnostics: d,
     }
 }
+
+/// Names of the eleven equations, in the order of the residuals.
+const EQUATIONS: [&str; 11] = [
+    "sail_force_x",
+    "sail_force_y",
+    "sail_force_z",
+    "sail_moment_x",
+    "sail_moment_y",
+    "sail_moment_z",
+    "balloon_force_east",
+    "balloon_force_north",
+    "balloon_force_up",
+    "tether_geometry",
+    "control",
+];
 
 /// Solves and builds the response.
 pub fn analyze(p: &AnalysisProblem) -> Result<AnalysisResponse, AnalysisError> {

@@ -158,12 +158,12 @@ pub struct SectionDto {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub naca: Option<String>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub controls: Vec<ControlDto>,
+    pub controls: Vec<SectionControlDto>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct ControlDto {
+pub struct SectionControlDto {
     pub name: String,
     pub hinge_chord_fraction: f64,
     #[serde(default = "one")]

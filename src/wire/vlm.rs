@@ -207,7 +207,7 @@ pub struct StripDto {
 /// Control trimmed to Cm = 0.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[allow(non_snake_case)]
-pub struct TrimDto {
+pub struct ControlTrimDto {
     pub control: String,
     pub deflection_deg: f64,
     pub CL: f64,
@@ -231,7 +231,7 @@ pub struct VlmResponse {
     pub surfaces: Vec<String>,
     pub strips: Vec<StripDto>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub trim: Option<TrimDto>,
+    pub trim: Option<ControlTrimDto>,
     pub panels: usize,
     pub mach: f64,
 }
@@ -294,7 +294,7 @@ pub fn analyze(problem: &VlmProblem, request: &VlmRequest) -> Result<VlmResponse
         .map(|(n, d)| (n.clone(), d.to_degrees()))
         .collect();
     condition.mach = Some(system.mach());
-    let trim = problem.trim.map(|c| TrimDto {
+    let trim = problem.trim.map(|c| ControlTrimDto {
         control: lattice.controls[c].clone(),
         deflection_deg: result.condition.controls_rad[c].to_degrees(),
         CL: result.coefficients().cl,

@@ -538,10 +538,7 @@ fn without_a_wind_difference_the_sail_has_no_airspeed_and_no_answer_is_made_up()
     let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
     p.wind = shear_wind([1.0, 0.0], 20.0, 20.0);
     let e = solve_err(&p);
-    assert!(
-        matches!(&e, EquilibriumError::Aero(m) if m.contains("wind difference")),
-        "{e:?}"
-    );
+    assert!(matches!(&e, EquilibriumError::NoRelativeWind), "{e:?}");
 }
 
 #[test]

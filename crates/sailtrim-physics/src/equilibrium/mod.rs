@@ -105,6 +105,8 @@ pub enum EquilibriumError {
     SailAboveBalloon,
     #[error("the aerodynamic model failed: {0}")]
     Aero(String),
+    #[error("the sail meets no relative wind: the wind is the same at the sail and at the balloon")]
+    NoRelativeWind,
     #[error("the solve ran past its deadline after {iterations} iterations")]
     DeadlineExceeded { iterations: usize },
 }

@@ -285,9 +285,7 @@ fn start(
         let va = [wb[0] + drift[0] - ws[0], wb[1] + drift[1] - ws[1]];
         let speed = va[0].hypot(va[1]);
         if speed < 1e-6 {
-            return Err(EquilibriumError::Aero(
-                "the sail does not move through its air: no wind difference between sail and balloon".into(),
-            ));
+            return Err(EquilibriumError::NoRelativeWind);
         }
         let air = us76(h_s)?;
         let q = 0.5 * air.density_kg_m3 * speed * speed;

@@ -127,7 +127,12 @@ pub fn analyze(problem: &Problem, eq: &Equilibrium) -> Result<Stability, Equilib
 fn pitch_stiffness(k: &[[f64; 3]; 3]) -> Option<f64> {
     let (a, b, c, d) = (k[0][0], k[0][2], k[2][0], k[2][2]);
     let det = a * d - b * c;
-    if !(det.abs() > 1e-12 * (a.abs() + d.abs()).powi(2)) {
+    // NaN fails the comparison too and is refused with it.
+    if det
+        .abs()
+        .partial_cmp(&(1e-12 * (a.abs() + d.abs()).powi(2)))
+        != Some(std::cmp::Ordering::Greater)
+    {
         return None;
     }
     // Roll and yaw that cancel the roll and yaw moments of a unit pitch rotation.

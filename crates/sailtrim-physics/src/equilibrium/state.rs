@@ -131,9 +131,7 @@ impl Problem {
         ];
         let speed = va[0].hypot(va[1]);
         if speed < 1e-6 {
-            return Err(EquilibriumError::Aero(
-                "the sail does not move through its air: no wind difference between sail and balloon".into(),
-            ));
+            return Err(EquilibriumError::NoRelativeWind);
         }
         let q = 0.5 * air_s.density_kg_m3 * speed * speed;
         let e_w = wind_frame(va);

@@ -1,0 +1,559 @@
+//! The HTTP service: in-process with `oneshot` for breadth, and end to end
+//! against the real server on an ephemeral port with a real HTTP client.
+
+use std::time::Duration;
+
+use axum::body::Body;
+use axum::http::{Request, StatusCode, header};
+use http_body_util::BodyExt;
+use serde_json::{Value, json};
+use tower::ServiceExt;
+
+use sailtrim::api::{AppState, Config, app};
+
+/// An edit of the reference request.
+type Edit = Box<dyn Fn(&mut Value)>;
+
+fn config() -> Config {
+    Config {
+        workers: 2,
+        queue: 2,
+        ..Config::default()
+    }
+}
+
+async fn call(config: Config, req: Request<Body>) -> (StatusCode, axum::http::HeaderMap, Vec<u8>) {
+    let response = app(AppState::new(config))
+        .oneshot(req)
+        .await
+        .expect("the router answers");
+    let status = response.status();
+    let headers = response.headers().clone();
+    let body = response
+        .into_body()
+        .collect()
+        .await
+        .expect("a body")
+        .to_bytes()
+        .to_vec();
+    (status, headers, body)
+}
+
+fn post(path: &str, body: &str) -> Request<Body> {
+    Request::post(path)
+        .header(header::CONTENT_TYPE, "application/json")
+        .body(Body::from(body.to_string()))
+        .expect("a request")
+}
+
+fn get(path: &str) -> Request<Body> {
+    Request::get(path).body(Body::empty()).expect("a request")
+}
+
+fn json_of(body: &[u8]) -> Value {
+    serde_json::from_slice(body).expect("JSON body")
+}
+
+fn reference() -> Value {
+    serde_json::to_value(sailtrim::reference::analysis_request()).expect("serialisable")
+}
+
+/// A problem body: content type, status field, and the fields RFC 9457 asks for.
+fn assert_problem(
+    status: StatusCode,
+    headers: &axum::http::HeaderMap,
+    body: &[u8],
+    expected: StatusCode,
+    kind: &str,
+) -> Value {
+    assert_eq!(status, expected, "{}", String::from_utf8_lossy(body));
+    assert_eq!(
+        headers
+            .get(header::CONTENT_TYPE)
+            .and_then(|v| v.to_str().ok()),
+        Some("application/problem+json")
+    );
+    let v = json_of(body);
+    assert_eq!(v["status"], expected.as_u16());
+    assert_eq!(v["type"], format!("/problems/{kind}"));
+    assert!(v["title"].is_string() && v["detail"].is_string());
+    v
+}
+
+/// A geometry heavy enough (≈ 2 300 panels) that a solve takes a noticeable time.
+fn heavy_request() -> Value {
+    let mut r = reference();
+    r["sail"]["geometry"]["parametric"]["wing"]["spanwise_panels"] = json!(110);
+    r["sail"]["geometry"]["parametric"]["wing"]["chordwise_panels"] = json!(20);
+    r["sail"]["geometry"]["parametric"]["tail"]["spanwise_panels"] = json!(20);
+    r["sail"]["geometry"]["parametric"]["tail"]["chordwise_panels"] = json!(5);
+    r
+}
+
+#[tokio::test]
+async fn health_and_readiness_answer() {
+    let (s, _, b) = call(config(), get("/healthz")).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(json_of(&b)["status"], "ok");
+    let (s, _, b) = call(config(), get("/readyz")).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(json_of(&b)["status"], "ready");
+}
+
+#[tokio::test]
+async fn the_reference_example_posts_back_to_an_analysis() {
+    let (s, _, example) = call(config(), get("/v1/examples/reference")).await;
+    assert_eq!(s, StatusCode::OK);
+    let (s, _, b) = call(
+        config(),
+        post("/v1/analyze", std::str::from_utf8(&example).unwrap()),
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let v = json_of(&b);
+    assert!(v["guidance"]["cross_wind_force_n"].as_f64().unwrap() > 50.0);
+    assert_eq!(v["solver"]["converged"], true);
+    assert!(v["solver"]["residual_norm"].as_f64().unwrap() <= 1e-9);
+}
+
+#[tokio::test]
+async fn aero_and_estimate_answer_for_the_reference_design() {
+    let vlm = serde_json::to_string(&sailtrim::reference::vlm_request()).unwrap();
+    let (s, _, b) = call(config(), post("/v1/aero", &vlm)).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(
+        json_of(&b)["derivatives"]["CL_alpha_per_rad"]
+            .as_f64()
+            .unwrap()
+            > 4.0
+    );
+    let (s, _, b) = call(config(), post("/v1/estimate", &reference().to_string())).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(json_of(&b)["binding_limit"], "lift_cap");
+}
+
+#[tokio::test]
+async fn the_atmosphere_endpoint_checks_its_parameter() {
+    let (s, _, b) = call(config(), get("/v1/atmosphere?altitude_m=35000")).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!((json_of(&b)["density_kg_m3"].as_f64().unwrap() / 0.0084634 - 1.0).abs() < 1e-4);
+    for q in ["altitude_m=90000", "altitude_m=-1", "altitude_m=high", ""] {
+        let (s, h, b) = call(config(), get(&format!("/v1/atmosphere?{q}"))).await;
+        let v = assert_problem(
+            s,
+            &h,
+            &b,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid-request",
+        );
+        assert_eq!(v["errors"][0]["pointer"], "/altitude_m", "{q}");
+    }
+}
+
+#[tokio::test]
+async fn malformed_json_is_400() {
+    let (s, h, b) = call(config(), post("/v1/analyze", "{\"sail\": ")).await;
+    assert_problem(s, &h, &b, StatusCode::BAD_REQUEST, "malformed-json");
+}
+
+#[tokio::test]
+async fn a_wrong_content_type_is_415() {
+    let req = Request::post("/v1/analyze")
+        .header(header::CONTENT_TYPE, "text/plain")
+        .body(Body::from(reference().to_string()))
+        .unwrap();
+    let (s, h, b) = call(config(), req).await;
+    assert_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNSUPPORTED_MEDIA_TYPE,
+        "unsupported-media-type",
+    );
+}
+
+#[tokio::test]
+async fn a_body_over_the_limit_is_413() {
+    let small = Config {
+        max_body_bytes: 512,
+        ..config()
+    };
+    let (s, h, b) = call(small, post("/v1/analyze", &reference().to_string())).await;
+    assert_problem(s, &h, &b, StatusCode::PAYLOAD_TOO_LARGE, "body-too-large");
+}
+
+#[tokio::test]
+async fn invalid_fields_are_422_with_their_json_pointers() {
+    let cases: Vec<(Edit, &str)> = vec![
+        (
+            Box::new(|r| r["sail"]["mass_kg"] = json!(-5.0)),
+            "/sail/mass_kg",
+        ),
+        (
+            Box::new(|r| r["sail"]["mass_kg"] = json!(0.0)),
+            "/sail/mass_kg",
+        ),
+        (
+            Box::new(|r| r["balloon"]["colour"] = json!("red")),
+            "/balloon",
+        ),
+        (
+            Box::new(|r| r["balloon"]["float_altitude_m"] = json!(90000.0)),
+            "/balloon/float_altitude_m",
+        ),
+        (
+            Box::new(|r| r["wind"]["profile"][1]["altitude_m"] = json!(1000.0)),
+            "/wind/profile/1/altitude_m",
+        ),
+        (
+            Box::new(|r| r["control"]["value"] = json!(1.7)),
+            "/control/value",
+        ),
+        (
+            Box::new(|r| r["sail"]["geometry"]["parametric"]["wing"]["tip_chord_m"] = json!(0.0)),
+            "/sail/geometry/parametric/wing/tip_chord_m",
+        ),
+        (
+            Box::new(|r| {
+                r["sail"]["geometry"]["parametric"]["wing"]["spanwise_panels"] = json!(5000)
+            }),
+            "/sail/geometry/parametric",
+        ),
+        (
+            Box::new(|r| r["control"]["mode"] = json!("thrust")),
+            "/control/mode",
+        ),
+        (Box::new(|r| r["sail"]["mass_kg"] = Value::Null), ""),
+    ];
+    for (edit, pointer) in cases {
+        let mut r = reference();
+        edit(&mut r);
+        let text = r.to_string().replace("null", "1e999");
+        let (s, h, b) = call(config(), post("/v1/analyze", &text)).await;
+        if pointer.is_empty() {
+            // An overflowing literal: serde_json rejects it as a number out of range.
+            assert!(
+                s == StatusCode::UNPROCESSABLE_ENTITY || s == StatusCode::BAD_REQUEST,
+                "{s}"
+            );
+            continue;
+        }
+        let v = assert_problem(
+            s,
+            &h,
+            &b,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid-request",
+        );
+        let pointers: Vec<String> = v["errors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e["pointer"].as_str().unwrap().to_string())
+            .collect();
+        assert!(
+            pointers.iter().any(|p| p.starts_with(pointer)),
+            "{pointer} not in {pointers:?}"
+        );
+    }
+}
+
+#[tokio::test]
+async fn an_impossible_equilibrium_is_422_with_the_solver_diagnostics() {
+    // The same wind at both altitudes: the sail never meets a relative wind.
+    let mut r = reference();
+    for row in r["wind"]["profile"].as_array_mut().unwrap() {
+        row["east_mps"] = json!(30.0);
+    }
+    let (s, h, b) = call(config(), post("/v1/analyze", &r.to_string())).await;
+    let v = assert_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "no-equilibrium",
+    );
+    assert!(v["diagnostics"]["reason"].is_string(), "{v}");
+}
+
+#[tokio::test]
+async fn unknown_routes_and_methods_are_problems() {
+    let (s, h, b) = call(config(), get("/v1/nothing")).await;
+    assert_problem(s, &h, &b, StatusCode::NOT_FOUND, "not-found");
+    let (s, h, b) = call(config(), get("/v1/analyze")).await;
+    assert_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::METHOD_NOT_ALLOWED,
+        "method-not-allowed",
+    );
+}
+
+#[tokio::test]
+async fn request_ids_are_returned_and_generated() {
+    let req = Request::get("/healthz")
+        .header("x-request-id", "abc-123")
+        .body(Body::empty())
+        .unwrap();
+    let (_, h, _) = call(config(), req).await;
+    assert_eq!(h.get("x-request-id").unwrap(), "abc-123");
+    let (_, h, _) = call(config(), get("/healthz")).await;
+    assert_eq!(h.get("x-request-id").unwrap().len(), 36);
+}
+
+#[tokio::test]
+async fn cors_preflight_allows_any_origin_and_exposes_the_headers() {
+    let req = Request::options("/v1/analyze")
+        .header(header::ORIGIN, "https://planner.example")
+        .header(header::ACCESS_CONTROL_REQUEST_METHOD, "POST")
+        .header(header::ACCESS_CONTROL_REQUEST_HEADERS, "content-type")
+        .body(Body::empty())
+        .unwrap();
+    let (s, h, _) = call(config(), req).await;
+    assert!(s.is_success(), "{s}");
+    assert_eq!(h.get(header::ACCESS_CONTROL_ALLOW_ORIGIN).unwrap(), "*");
+    let req = Request::get("/healthz")
+        .header(header::ORIGIN, "https://planner.example")
+        .body(Body::empty())
+        .unwrap();
+    let (_, h, _) = call(config(), req).await;
+    let exposed = h
+        .get(header::ACCESS_CONTROL_EXPOSE_HEADERS)
+        .unwrap()
+        .to_str()
+        .unwrap()
+        .to_ascii_lowercase();
+    assert!(
+        exposed.contains("x-request-id") && exposed.contains("retry-after"),
+        "{exposed}"
+    );
+    assert!(h.get(header::ACCESS_CONTROL_ALLOW_CREDENTIALS).is_none());
+}
+
+#[tokio::test]
+async fn configured_origins_are_the_only_ones_allowed() {
+    let c = Config {
+        cors_origins: vec!["https://ok.example".into()],
+        ..config()
+    };
+    let req = |origin: &str| {
+        Request::options("/v1/analyze")
+            .header(header::ORIGIN, origin)
+            .header(header::ACCESS_CONTROL_REQUEST_METHOD, "POST")
+            .body(Body::empty())
+            .unwrap()
+    };
+    let (_, h, _) = call(c.clone(), req("https://ok.example")).await;
+    assert_eq!(
+        h.get(header::ACCESS_CONTROL_ALLOW_ORIGIN).unwrap(),
+        "https://ok.example"
+    );
+    let (_, h, _) = call(c, req("https://evil.example")).await;
+    assert!(h.get(header::ACCESS_CONTROL_ALLOW_ORIGIN).is_none());
+}
+
+#[tokio::test]
+async fn responses_are_gzipped_when_asked() {
+    let req = Request::get("/openapi.json")
+        .header(header::ACCEPT_ENCODING, "gzip")
+        .body(Body::empty())
+        .unwrap();
+    let (s, h, _) = call(config(), req).await;
+    assert_eq!(s, StatusCode::OK);
+    assert_eq!(h.get(header::CONTENT_ENCODING).unwrap(), "gzip");
+}
+
+#[tokio::test]
+async fn metrics_count_requests_by_route_and_status() {
+    let _ = call(config(), get("/healthz")).await;
+    let (s, _, b) = call(config(), get("/metrics")).await;
+    assert_eq!(s, StatusCode::OK);
+    let text = String::from_utf8(b).unwrap();
+    assert!(
+        text.contains("http_requests_total{route=\"/healthz\",method=\"GET\",status=\"200\"}"),
+        "{text}"
+    );
+    assert!(text.contains("solver_pool_queue_depth"));
+}
+
+#[tokio::test]
+async fn the_docs_page_is_served_without_the_internet() {
+    let (s, _, b) = call(config(), get("/docs/")).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(String::from_utf8_lossy(&b).contains("swagger"));
+    let (s, _, b) = call(config(), get("/docs/swagger-ui-bundle.js")).await;
+    assert_eq!(s, StatusCode::OK);
+    assert!(b.len() > 100_000, "the vendored bundle is served");
+}
+
+#[test]
+fn the_committed_openapi_document_is_the_generated_one() {
+    let committed = include_str!("../openapi/openapi.json");
+    let generated = sailtrim::api::openapi::document_json();
+    assert!(
+        committed == generated,
+        "openapi/openapi.json is stale: regenerate it with `cargo run --bin openapi`"
+    );
+    let v: Value = serde_json::from_str(committed).unwrap();
+    assert_eq!(v["openapi"], "3.1.0");
+    assert!(
+        v["paths"]["/v1/analyze"]["post"]["requestBody"]["content"]["application/json"]["example"]
+            ["sail"]
+            .is_object()
+    );
+}
+
+// ---------- end to end, over a real socket ----------
+
+struct Server {
+    base: String,
+    stop: Option<tokio::sync::oneshot::Sender<()>>,
+    handle: tokio::task::JoinHandle<()>,
+}
+
+async fn start(config: Config) -> Server {
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let base = format!("http://{}", listener.local_addr().unwrap());
+    let (tx, rx) = tokio::sync::oneshot::channel::<()>();
+    let handle = tokio::spawn(async move {
+        sailtrim::serve::serve_on(listener, config, async move {
+            let _ = rx.await;
+        })
+        .await
+        .expect("the server runs");
+    });
+    Server {
+        base,
+        stop: Some(tx),
+        handle,
+    }
+}
+
+impl Server {
+    async fn stop(mut self) {
+        if let Some(tx) = self.stop.take() {
+            let _ = tx.send(());
+        }
+        let _ = tokio::time::timeout(Duration::from_secs(30), self.handle).await;
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_reference_design_over_http_equals_the_cli_answer() {
+    let server = start(config()).await;
+    let client = reqwest::Client::new();
+    let http: Value = client
+        .post(format!("{}/v1/analyze", server.base))
+        .json(&reference())
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_sailtrim"))
+        .arg("analyze")
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(http, cli);
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn overload_gives_fast_503s_with_retry_after_and_nothing_else() {
+    let server = start(Config {
+        workers: 1,
+        queue: 1,
+        ..Config::default()
+    })
+    .await;
+    let client = reqwest::Client::new();
+    let body = heavy_request();
+    let mut tasks = Vec::new();
+    for _ in 0..8 {
+        let (client, url, body) = (
+            client.clone(),
+            format!("{}/v1/analyze", server.base),
+            body.clone(),
+        );
+        tasks.push(tokio::spawn(async move {
+            let start = std::time::Instant::now();
+            let r = client.post(url).json(&body).send().await.unwrap();
+            let retry = r
+                .headers()
+                .get("retry-after")
+                .map(|v| v.to_str().unwrap().to_string());
+            (r.status().as_u16(), retry, start.elapsed())
+        }));
+    }
+    let mut ok = 0;
+    let mut rejected = 0;
+    for t in tasks {
+        let (status, retry, elapsed) = t.await.unwrap();
+        match status {
+            200 => ok += 1,
+            503 => {
+                rejected += 1;
+                assert_eq!(retry.as_deref(), Some("1"));
+                assert!(
+                    elapsed < Duration::from_secs(2),
+                    "a 503 must be immediate, took {elapsed:?}"
+                );
+            }
+            other => panic!("unexpected status {other}"),
+        }
+    }
+    assert!(ok >= 1 && rejected >= 1, "ok {ok}, rejected {rejected}");
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_deadline_that_expires_stops_the_work_with_a_problem() {
+    let server = start(Config {
+        deadline_s: 0.01,
+        ..config()
+    })
+    .await;
+    let r = reqwest::Client::new()
+        .post(format!("{}/v1/analyze", server.base))
+        .json(&heavy_request())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status().as_u16(), 504);
+    let v: Value = r.json().await.unwrap();
+    assert_eq!(v["type"], "/problems/deadline-exceeded");
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn graceful_shutdown_finishes_the_request_in_flight() {
+    let mut server = start(config()).await;
+    let client = reqwest::Client::new();
+    let url = format!("{}/v1/analyze", server.base);
+    let body = heavy_request();
+    let in_flight = tokio::spawn(async move {
+        client
+            .post(url)
+            .json(&body)
+            .send()
+            .await
+            .map(|r| r.status().as_u16())
+    });
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    if let Some(tx) = server.stop.take() {
+        let _ = tx.send(());
+    }
+    let status = in_flight
+        .await
+        .unwrap()
+        .expect("the request in flight is answered");
+    assert_eq!(status, 200);
+    tokio::time::timeout(Duration::from_secs(30), server.handle)
+        .await
+        .expect("the server stops after draining")
+        .unwrap();
+}
