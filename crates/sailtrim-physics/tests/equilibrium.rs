@@ -25,6 +25,9 @@ use sailtrim_physics::wind::{WindProfile, WindRow};
 /// Wind towards `heading` (east, north; unit) of `low` m/s at 20 km and
 /// `high` m/s at 35 km, linear between (the reference profile of §10 when
 /// the heading is east, 10 and 30 m/s).
+/// One point of the α sweep: (α, CL, guidance, θx, tension, δe).
+type SweepPoint = (f64, f64, f64, f64, f64, f64);
+
 fn shear_wind(heading: [f64; 2], low: f64, high: f64) -> WindProfile {
     WindProfile::new(
         vec![
@@ -413,7 +416,7 @@ fn an_alpha_sweep_up_to_cl_max_is_smooth_and_guidance_grows_with_diminishing_ret
     );
     assert!(points[0].1 > 0.0, "the cambered sail lifts at α = 0");
     // Smooth: second differences of every quantity small against its range.
-    let series: [(&str, fn(&(f64, f64, f64, f64, f64, f64)) -> f64); 5] = [
+    let series: [(&str, fn(&SweepPoint) -> f64); 5] = [
         ("CL", |p| p.1),
         ("guidance", |p| p.2),
         ("θx", |p| p.3),
