@@ -27,6 +27,8 @@ use sailtrim_physics::wind::{WindProfile, WindRow};
 /// the heading is east, 10 and 30 m/s).
 /// One point of the α sweep: (α, CL, guidance, θx, tension, δe).
 type SweepPoint = (f64, f64, f64, f64, f64, f64);
+/// A named quantity read off a sweep point.
+type Series = (&'static str, fn(&SweepPoint) -> f64);
 
 fn shear_wind(heading: [f64; 2], low: f64, high: f64) -> WindProfile {
     WindProfile::new(
@@ -416,7 +418,7 @@ fn an_alpha_sweep_up_to_cl_max_is_smooth_and_guidance_grows_with_diminishing_ret
     );
     assert!(points[0].1 > 0.0, "the cambered sail lifts at α = 0");
     // Smooth: second differences of every quantity small against its range.
-    let series: [(&str, fn(&SweepPoint) -> f64); 5] = [
+    let series: [Series; 5] = [
         ("CL", |p| p.1),
         ("guidance", |p| p.2),
         ("θx", |p| p.3),
