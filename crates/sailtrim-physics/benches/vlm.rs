@@ -4,7 +4,7 @@
 //! derivatives), plus the per-condition cost once factored. Peers (AVL,
 //! OpenBLAS) are timed by `benches/peers/run_peers.py` at the same sizes.
 
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -13,7 +13,7 @@ use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::{
     Camber, Geometry, GeometryLimits, Reference, Section, Spacing, Surface,
 };
-use sailtrim_physics::vlm::{Condition, VlmSystem, assemble_influence_matrix};
+use sailtrim_physics::vlm::{Condition, Lu, VlmSystem, assemble_influence_matrix};
 
 fn rectangle(span_panels: usize, chord_panels: usize) -> Geometry {
     let section = |y: f64| Section {
@@ -70,8 +70,13 @@ fn benches(c: &mut Criterion) {
             b.iter(|| black_box(assemble_influence_matrix(l)))
         });
         let aic = assemble_influence_matrix(&lattice);
+        // The copy of the matrix is set-up, not timed: the factorization works in place.
         group.bench_with_input(BenchmarkId::new("lu_factorization", n), &aic, |b, a| {
-            b.iter(|| black_box(a.partial_piv_lu()))
+            b.iter_batched(
+                || a.clone(),
+                |m| black_box(Lu::factor(m).expect("regular")),
+                BatchSize::LargeInput,
+            )
         });
         group.bench_with_input(BenchmarkId::new("full_analysis", n), &geometry, |b, g| {
             b.iter(|| {

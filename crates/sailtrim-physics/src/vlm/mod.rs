@@ -22,7 +22,7 @@ mod rows;
 mod system;
 
 pub use evaluate::{AeroResult, Coefficients, Derivatives, Sensitivity, StripLoad};
-pub use system::{PhaseTimes, VlmSystem, assemble_influence_matrix};
+pub use system::{Lu, PhaseTimes, VlmSystem, assemble_influence_matrix};
 
 /// A flow condition for the lattice.
 #[derive(Debug, Clone, PartialEq, Default)]

@@ -25,8 +25,10 @@ pub(crate) struct Horseshoes {
     bx: Vec<f64>,
     by: Vec<f64>,
     bz: Vec<f64>,
-    /// Squared bound length times ON_LINE², the on-line tolerance of each.
+    /// Squared bound length times ON_LINE², the on-line tolerance of each leg.
     eps2: Vec<f64>,
+    /// ON_LINE²·length⁴: the tolerance on |r_a × r_b|² of each bound segment.
+    cross_eps: Vec<f64>,
     /// Core radius⁴ used when the point belongs to another surface.
     core4: Vec<f64>,
     /// Panel ranges of the lattice's components (geometry surfaces).
@@ -63,6 +65,7 @@ impl Horseshoes {
             by: Vec::with_capacity(n),
             bz: Vec::with_capacity(n),
             eps2: Vec::with_capacity(n),
+            cross_eps: Vec::with_capacity(n),
             core4: Vec::with_capacity(n),
             components: Vec::new(),
             inv_beta,
@@ -77,6 +80,7 @@ impl Horseshoes {
             h.bz.push(b.z);
             let l2 = Vec3::new((b.x - a.x) * inv_beta, b.y - a.y, b.z - a.z).norm_squared();
             h.eps2.push(ON_LINE * ON_LINE * l2);
+            h.cross_eps.push(ON_LINE * ON_LINE * l2 * l2);
             let width = lattice.strips[p.strip].width_m;
             h.core4.push((core_per_width * width).powi(4));
         }
@@ -115,7 +119,13 @@ impl Horseshoes {
                 &self.bz[r.clone()],
             ];
             if c == own {
-                exact(p, a, b, &self.eps2[r], [u, v, w]);
+                exact(
+                    p,
+                    a,
+                    b,
+                    [&self.eps2[r.clone()], &self.cross_eps[r]],
+                    [u, v, w],
+                );
             } else {
                 cored(p, a, b, &self.core4[r], [u, v, w]);
             }
@@ -127,8 +137,16 @@ impl Horseshoes {
 }
 
 #[multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
-fn exact(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], eps2: &[f64], out: [&mut [f64]; 3]) {
+fn exact(
+    p: [f64; 3],
+    a: [&[f64]; 3],
+    b: [&[f64]; 3],
+    tolerances: [&[f64]; 2],
+    out: [&mut [f64]; 3],
+) {
+    let [eps2, cross_eps] = tolerances;
     let n = eps2.len();
+    let cross_eps = &cross_eps[..n];
     let [ax, ay, az] = a;
     let [bx, by, bz] = b;
     let (ax, ay, az, bx, by, bz) = (&ax[..n], &ay[..n], &az[..n], &bx[..n], &by[..n], &bz[..n]);
@@ -143,16 +161,37 @@ fn exact(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], eps2: &[f64], out: [&mut [
         let cy = raz * rbx - rax * rbz;
         let cz = rax * rby - ray * rbx;
         let cross2 = cx * cx + cy * cy + cz * cz;
-        let l2 = eps2[j] / (ON_LINE * ON_LINE);
         let dot = rax * rbx + ray * rby + raz * rbz;
-        let fbound = (na + nb) / (na * nb * (na * nb + dot));
-        let fbound = if cross2 > eps2[j] * l2 { fbound } else { 0.0 };
         let perp_a = ray * ray + raz * raz;
         let perp_b = rby * rby + rbz * rbz;
-        let fa = (na + rax) / (na * perp_a);
-        let fa = if perp_a > eps2[j] { fa } else { 0.0 };
-        let fb = (nb + rbx) / (nb * perp_b);
-        let fb = if perp_b > eps2[j] { fb } else { 0.0 };
+        let bound_ok = cross2 > cross_eps[j];
+        let (leg_a_ok, leg_b_ok) = (perp_a > eps2[j], perp_b > eps2[j]);
+        // One division for the three factors: with d_b = |a||b|(|a||b| + a·b),
+        // d_a = |a|·perp_a and d_bb = |b|·perp_b (each kept away from zero
+        // where its term is masked anyway), 1/(d_b·d_a·d_bb) gives all three.
+        let d_bound = if bound_ok {
+            na * nb * (na * nb + dot)
+        } else {
+            1.0
+        };
+        let d_a = na * if leg_a_ok { perp_a } else { 1.0 };
+        let d_b = nb * if leg_b_ok { perp_b } else { 1.0 };
+        let inv = 1.0 / (d_bound * d_a * d_b);
+        let fbound = if bound_ok {
+            (na + nb) * d_a * d_b * inv
+        } else {
+            0.0
+        };
+        let fa = if leg_a_ok {
+            (na + rax) * d_bound * d_b * inv
+        } else {
+            0.0
+        };
+        let fb = if leg_b_ok {
+            (nb + rbx) * d_bound * d_a * inv
+        } else {
+            0.0
+        };
         ou[j] = cx * fbound * INV_FOUR_PI;
         ov[j] = (cy * fbound - rbz * fb + raz * fa) * INV_FOUR_PI;
         ow[j] = (cz * fbound + rby * fb - ray * fa) * INV_FOUR_PI;
@@ -197,21 +236,34 @@ fn cored(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], core4: &[f64], out: [&mut 
     }
 }
 
-/// Dot product with eight independent partial sums, so that it vectorises.
+/// The three dot products of `u`, `v`, `w` with `g` in one pass over `g`.
 #[multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
-pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len().min(b.len());
-    let (a, b) = (&a[..n], &b[..n]);
-    let mut acc = [0.0f64; 8];
+pub(crate) fn dot3(u: &[f64], v: &[f64], w: &[f64], g: &[f64]) -> [f64; 3] {
+    let n = g.len().min(u.len()).min(v.len()).min(w.len());
+    let (u, v, w, g) = (&u[..n], &v[..n], &w[..n], &g[..n]);
+    let mut acc = [[0.0f64; 8]; 3];
     let chunks = n / 8;
-    for c in 0..chunks {
+    let lanes = u
+        .chunks_exact(8)
+        .zip(v.chunks_exact(8))
+        .zip(w.chunks_exact(8))
+        .zip(g.chunks_exact(8));
+    for (((cu, cv), cw), cg) in lanes {
         for l in 0..8 {
-            acc[l] += a[c * 8 + l] * b[c * 8 + l];
+            acc[0][l] += cu[l] * cg[l];
+            acc[1][l] += cv[l] * cg[l];
+            acc[2][l] += cw[l] * cg[l];
         }
     }
-    let mut tail = 0.0;
+    let mut out = [
+        acc[0].iter().sum::<f64>(),
+        acc[1].iter().sum::<f64>(),
+        acc[2].iter().sum::<f64>(),
+    ];
     for j in chunks * 8..n {
-        tail += a[j] * b[j];
+        out[0] += u[j] * g[j];
+        out[1] += v[j] * g[j];
+        out[2] += w[j] * g[j];
     }
-    acc.iter().sum::<f64>() + tail
+    out
 }

@@ -8,12 +8,14 @@
 //! So the `6·(1 + controls)` unit solutions are computed once and every
 //! condition afterwards costs O(N).
 
-use faer::Mat;
-use faer::prelude::Solve;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::lu::partial_pivoting::{factor, solve};
+use faer::perm::PermRef;
+use faer::{Mat, Par};
 
 use super::VlmError;
 use super::kernel::trefftz_vortex;
-use super::rows::{Horseshoes, Row, dot};
+use super::rows::{Horseshoes, Row, dot3};
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 
@@ -66,14 +68,13 @@ impl VlmSystem {
 
         let clock = std::time::Instant::now();
         // `aic` holds Aᵀ; its LU solves A·Γ = b by a transposed solve.
-        let lu = aic.partial_piv_lu();
-        check_pivots(lu.U().diagonal().column_vector().iter().copied())?;
+        let lu = Lu::factor(aic)?;
         times.factorization_s = clock.elapsed().as_secs_f64();
 
         let clock = std::time::Instant::now();
         let rotation_center = lattice.reference.point_m;
         let mut rhs = unit_right_hand_sides(&lattice, rotation_center);
-        lu.solve_transpose_in_place(rhs.as_mut());
+        lu.solve_transposed(&mut rhs);
         let n = lattice.panel_count();
         let units = rhs.ncols();
         let mut gamma = vec![0.0; units * n];
@@ -167,6 +168,60 @@ fn component_indices(horseshoes: &Horseshoes, n: usize) -> Vec<usize> {
     own
 }
 
+/// LU factors with partial pivoting, computed in place in the matrix itself
+/// (no copies of L and U: at N = 1000 those would be 16 MB of fresh pages).
+/// Single-threaded: the service runs one solve per core.
+#[derive(Debug, Clone)]
+pub struct Lu {
+    factors: Mat<f64>,
+    perm: Vec<usize>,
+    perm_inverse: Vec<usize>,
+}
+
+impl Lu {
+    /// Factors `matrix` in place; a zero or vanishing pivot is [`VlmError::Singular`].
+    pub fn factor(mut matrix: Mat<f64>) -> Result<Lu, VlmError> {
+        let n = matrix.nrows();
+        let mut perm = vec![0usize; n];
+        let mut perm_inverse = vec![0usize; n];
+        let scratch = factor::lu_in_place_scratch::<usize, f64>(n, n, Par::Seq, Default::default());
+        let mut buffer = MemBuffer::new(scratch);
+        factor::lu_in_place(
+            matrix.as_mut(),
+            &mut perm,
+            &mut perm_inverse,
+            Par::Seq,
+            MemStack::new(&mut buffer),
+            Default::default(),
+        );
+        check_pivots((0..n).map(|i| matrix[(i, i)]))?;
+        Ok(Lu {
+            factors: matrix,
+            perm,
+            perm_inverse,
+        })
+    }
+
+    /// Solves `Mᵀ·X = B` in place, where `M` is the factored matrix.
+    pub fn solve_transposed(&self, rhs: &mut Mat<f64>) {
+        let n = self.factors.nrows();
+        let scratch =
+            solve::solve_transpose_in_place_scratch::<usize, f64>(n, rhs.ncols(), Par::Seq);
+        let mut buffer = MemBuffer::new(scratch);
+        // The permutation came out of the factorization, so it is valid.
+        let perm = PermRef::new_checked(&self.perm, &self.perm_inverse, n);
+        let lu = self.factors.as_ref();
+        solve::solve_transpose_in_place(
+            lu,
+            lu,
+            perm,
+            rhs.as_mut(),
+            Par::Seq,
+            MemStack::new(&mut buffer),
+        );
+    }
+}
+
 /// Rejects a factorization with a zero or vanishing pivot.
 fn check_pivots(diagonal: impl Iterator<Item = f64>) -> Result<(), VlmError> {
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
@@ -229,7 +284,8 @@ fn induced_at_midpoints(
         horseshoes.row(m, own[i], &mut row);
         for k in 0..units {
             let g = &gamma[k * n..(k + 1) * n];
-            induced[k * n + i] = Vec3::new(dot(&row.u, g), dot(&row.v, g), dot(&row.w, g));
+            let [u, v, w] = dot3(&row.u, &row.v, &row.w, g);
+            induced[k * n + i] = Vec3::new(u, v, w);
         }
     }
     induced
