@@ -20,6 +20,7 @@ pub use newton::{SolverOptions, SolverReport, StopReason};
 pub use state::{State, UNKNOWNS};
 
 use crate::atmosphere::{AtmosphereError, GravityModel, us76};
+use crate::balloon::Balloon;
 use crate::vector::Vec3;
 use crate::wind::WindProfile;
 
@@ -257,6 +258,15 @@ impl Problem {
                 }
                 Ok(m)
             }
+        }
+    }
+
+    /// The balloon as a body of `mass_kg` (see [`crate::balloon`]).
+    pub(crate) fn balloon_body(&self, mass_kg: f64) -> Balloon {
+        Balloon {
+            mass_kg,
+            volume_m3: self.balloon.volume_m3,
+            drag_coefficient: self.balloon.drag_coefficient,
         }
     }
 

@@ -301,20 +301,9 @@ fn start(
         if t.z > -0.05 * weight {
             t.z = -0.05 * weight;
         }
-        let radius = (3.0 * problem.balloon.volume_m3 / (4.0 * std::f64::consts::PI)).cbrt();
-        let k = 0.5
-            * std::f64::consts::PI
-            * problem.balloon.drag_coefficient
-            * us76(h_b)?.density_kg_m3
-            * radius
-            * radius;
-        let th = t.x.hypot(t.y);
-        drift = if th > 0.0 {
-            let v = th / (k * th).sqrt();
-            [t.x / th * v, t.y / th * v]
-        } else {
-            [0.0, 0.0]
-        };
+        drift = problem
+            .balloon_body(mass)
+            .drift_from_pull_mps(us76(h_b)?.density_kg_m3, [t.x, t.y]);
         h_b = float_altitude(problem, mass, -t.z)?;
         let h_s = h_b - problem.tether_length_m * (-t.z) / t.norm() - hang;
         x = problem.scale(&[

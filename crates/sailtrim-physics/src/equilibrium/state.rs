@@ -157,13 +157,9 @@ impl Problem {
         let sail_force = weight_f - tension_f + force_f;
         let sail_moment = moment_f + arm_f.cross(-tension_f);
 
-        let radius = (3.0 * self.balloon.volume_m3 / (4.0 * std::f64::consts::PI)).cbrt();
-        let k = 0.5
-            * std::f64::consts::PI
-            * self.balloon.drag_coefficient
-            * air_b.density_kg_m3
-            * radius
-            * radius;
+        let k = self
+            .balloon_body(balloon_mass_kg)
+            .drag_constant_kg_m(air_b.density_kg_m3);
         let drift = v_e.hypot(v_n);
         let buoyancy =
             (air_b.density_kg_m3 * self.balloon.volume_m3 - balloon_mass_kg) * g.gravity_mps2(h_b);
