@@ -39,6 +39,10 @@ pub struct ServeArgs {
     /// Allowed CORS origins, comma-separated; empty or `*`: any origin (no credentials).
     #[arg(long, env = "SAILTRIM_CORS_ORIGINS", default_value = "*")]
     pub cors_origins: String,
+    /// Async runtime threads for HTTP I/O (the solves have their own pool): one is
+    /// plenty, and leaves the cores to the solvers when a flood must be refused.
+    #[arg(long, env = "SAILTRIM_IO_THREADS", default_value_t = 1)]
+    pub io_threads: usize,
 }
 
 impl Default for ServeArgs {
@@ -56,6 +60,7 @@ impl Default for ServeArgs {
             max_panels: env_or("SAILTRIM_MAX_PANELS", 4000),
             max_wind_rows: env_or("SAILTRIM_MAX_WIND_ROWS", 1000),
             cors_origins: std::env::var("SAILTRIM_CORS_ORIGINS").unwrap_or_else(|_| "*".into()),
+            io_threads: env_or("SAILTRIM_IO_THREADS", 1),
         }
     }
 }

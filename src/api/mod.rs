@@ -121,16 +121,37 @@ fn cors(config: &Config) -> CorsLayer {
         .expose_headers([HeaderName::from_static("x-request-id"), header::RETRY_AFTER])
 }
 
+/// Answers 503 at once when every worker and queue slot is taken.
+async fn admission(
+    axum::extract::State(state): axum::extract::State<AppState>,
+    req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> axum::response::Response {
+    if state.pool.is_full() {
+        ::metrics::counter!("solver_pool_rejections_total").increment(1);
+        return axum::response::IntoResponse::into_response(Problem::overloaded(1));
+    }
+    next.run(req).await
+}
+
 /// The router with every route and layer.
 pub fn app(state: AppState) -> Router {
     let _ = metrics::handle();
     let request_id = HeaderName::from_static("x-request-id");
     let body_limit = state.config.max_body_bytes;
     let cors = cors(&state.config);
-    let api = Router::new()
+    // Solves are refused before their body is read when the pool is full, so
+    // that a flood of rejected requests costs as little CPU as possible.
+    let solves = Router::new()
         .route("/v1/analyze", post(routes::analyze))
         .route("/v1/aero", post(routes::aero))
         .route("/v1/estimate", post(routes::estimate))
+        .route_layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            admission,
+        ));
+    let api = Router::new()
+        .merge(solves)
         .route("/v1/atmosphere", get(routes::atmosphere_at))
         .route("/v1/examples/reference", get(routes::reference_example))
         .route("/healthz", get(routes::healthz))
