@@ -1,7 +1,8 @@
 //! The full analysis of the reference design against the VLM alone on the
 //! same 608-panel mesh, both through the wire layer as a request takes them:
 //! validation, meshing, factorization, then the equilibrium (Newton,
-//! stability, the response's derivatives) or the VLM's loads and derivatives.
+//! stability, the response's derivatives) or the VLM's loads and derivatives;
+//! and the full analysis with a tether that has mass and drag.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -27,6 +28,16 @@ fn benches(c: &mut Criterion) {
     group.bench_function("full_analysis", |b| {
         b.iter(|| {
             let problem = analysis_request.to_problem(&limits).expect("valid request");
+            black_box(analyze(&problem).expect("converges"))
+        })
+    });
+    // The same design on a 1.5 mm line of 1.5 g/m (issue 6): one RK4 march per residual.
+    let mut with_line = analysis_request.clone();
+    with_line.tether.linear_density_kg_m = 0.0015;
+    with_line.tether.diameter_m = 0.0015;
+    group.bench_function("full_analysis_with_tether_mass_and_drag", |b| {
+        b.iter(|| {
+            let problem = with_line.to_problem(&limits).expect("valid request");
             black_box(analyze(&problem).expect("converges"))
         })
     });

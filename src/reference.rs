@@ -112,7 +112,15 @@ pub fn analysis_request() -> AnalysisRequest {
             radius_m: Some(50.0),
             drag_coefficient: 0.47,
         },
-        tether: TetherDto { length_m: 15_000.0 },
+        tether: TetherDto {
+            length_m: 15_000.0,
+            linear_density_kg_m: 0.0,
+            diameter_m: 0.0,
+            normal_drag_coefficient: sailtrim_physics::tether::Cable::DEFAULT_NORMAL_DRAG,
+            tangential_drag_coefficient: sailtrim_physics::tether::Cable::DEFAULT_TANGENTIAL_DRAG,
+            steps: sailtrim_physics::tether::Cable::DEFAULT_STEPS,
+            compare_massless: false,
+        },
         wind: WindDto {
             // The linear shear of 10 m/s at 20 km to 30 m/s at 35 km, continued
             // a kilometre beyond both so that the equilibrium stays inside the table.

@@ -557,3 +557,31 @@ async fn graceful_shutdown_finishes_the_request_in_flight() {
         .expect("the server stops after draining")
         .unwrap();
 }
+
+#[tokio::test]
+async fn a_tether_with_mass_and_drag_is_reported_with_the_guidance_it_costs() {
+    let mut r = reference();
+    r["tether"]["linear_density_kg_m"] = json!(0.0015);
+    r["tether"]["diameter_m"] = json!(0.0015);
+    r["tether"]["compare_massless"] = json!(true);
+    let (s, _, b) = call(config(), post("/v1/analyze", &r.to_string())).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let v = json_of(&b);
+    let t = &v["tether"];
+    assert_eq!(t["shape"].as_array().unwrap().len(), 11);
+    assert!(t["top_tension_magnitude_n"].as_f64() > t["bottom_tension_magnitude_n"].as_f64());
+    // 15 km of 1.5 g/m weighs about 220 N.
+    assert!((t["weight_n"].as_f64().unwrap() - 219.0).abs() < 5.0);
+    assert!(t["guidance_lost_n"].as_f64().unwrap() > 0.0);
+    // The shape ends at the balloon.
+    let top = &t["shape"][10];
+    assert!(
+        (top["altitude_m"].as_f64().unwrap() - v["state"]["balloon_altitude_m"].as_f64().unwrap())
+            .abs()
+            < 1e-3
+    );
+    assert!(top["cross_wind_offset_m"].as_f64().unwrap().abs() < 1e-6);
+    // Without mass and drag, no tether report.
+    let (_, _, b) = call(config(), post("/v1/analyze", &reference().to_string())).await;
+    assert!(json_of(&b).get("tether").is_none());
+}

@@ -109,11 +109,41 @@ pub struct BalloonDto {
     pub drag_coefficient: f64,
 }
 
+fn default_normal_drag() -> f64 {
+    sailtrim_physics::tether::Cable::DEFAULT_NORMAL_DRAG
+}
+fn default_tangential_drag() -> f64 {
+    sailtrim_physics::tether::Cable::DEFAULT_TANGENTIAL_DRAG
+}
+fn default_cable_steps() -> usize {
+    sailtrim_physics::tether::Cable::DEFAULT_STEPS
+}
+
+/// The tether. With no mass and no diameter it is the thesis's straight,
+/// massless line; otherwise a steady cable with weight and drag in the local
+/// relative wind.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TetherDto {
-    /// Straight, massless tether, m.
     pub length_m: f64,
+    /// Mass per unit length, kg/m.
+    #[serde(default)]
+    pub linear_density_kg_m: f64,
+    /// Line diameter (drag reference), m.
+    #[serde(default)]
+    pub diameter_m: f64,
+    /// Cross-flow drag coefficient (default 1.2: a cylinder's subcritical plateau).
+    #[serde(default = "default_normal_drag")]
+    pub normal_drag_coefficient: f64,
+    /// Along-line friction coefficient on the diameter (default 0.02 ≈ π·0.006).
+    #[serde(default = "default_tangential_drag")]
+    pub tangential_drag_coefficient: f64,
+    /// RK4 steps over the length.
+    #[serde(default = "default_cable_steps")]
+    pub steps: usize,
+    /// Also solve with a massless, dragless line and report the guidance lost (one extra solve).
+    #[serde(default)]
+    pub compare_massless: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -271,6 +301,8 @@ impl Default for AnalysisLimits {
 pub struct AnalysisProblem {
     pub problem: Problem,
     pub options: SolverOptions,
+    /// Solve again with a massless tether and report the guidance lost.
+    pub compare_massless: bool,
 }
 
 fn field(pointer: impl Into<String>, message: impl Into<String>) -> FieldError {
@@ -351,6 +383,32 @@ impl AnalysisRequest {
         };
         positive(&mut errors, "/balloon/drag_coefficient", b.drag_coefficient);
         positive(&mut errors, "/tether/length_m", self.tether.length_m);
+        let t = &self.tether;
+        for (p, v) in [
+            ("/tether/linear_density_kg_m", t.linear_density_kg_m),
+            ("/tether/diameter_m", t.diameter_m),
+            ("/tether/normal_drag_coefficient", t.normal_drag_coefficient),
+            (
+                "/tether/tangential_drag_coefficient",
+                t.tangential_drag_coefficient,
+            ),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                errors.push(field(p, format!("must be a finite number ≥ 0, got {v}")));
+            }
+        }
+        if t.diameter_m > 0.1 || t.linear_density_kg_m > 1.0 {
+            errors.push(field(
+                "/tether",
+                "a line over 0.1 m thick or 1 kg/m is not a balloon tether",
+            ));
+        }
+        if !(10..=5000).contains(&t.steps) {
+            errors.push(field(
+                "/tether/steps",
+                format!("must be within 10–5000, got {}", t.steps),
+            ));
+        }
         let wind = WindProfile::new(
             self.wind
                 .profile
@@ -609,12 +667,24 @@ impl AnalysisRequest {
                 drag_coefficient: b.drag_coefficient,
             },
             tether_length_m: self.tether.length_m,
+            cable: Some(sailtrim_physics::tether::Cable {
+                linear_density_kg_m: t.linear_density_kg_m,
+                diameter_m: t.diameter_m,
+                normal_drag_coefficient: t.normal_drag_coefficient,
+                tangential_drag_coefficient: t.tangential_drag_coefficient,
+                steps: t.steps,
+            })
+            .filter(|c| !c.is_ideal()),
             wind: wind.ok_or_else(|| InputError::field("/wind/profile", "invalid"))?,
             control,
             gravity,
         };
         problem.validate().map_err(|e| problem_error(&e))?;
-        Ok(AnalysisProblem { problem, options })
+        Ok(AnalysisProblem {
+            problem,
+            options,
+            compare_massless: self.tether.compare_massless,
+        })
     }
 }
 
@@ -735,6 +805,41 @@ pub struct AeroDto {
     pub max_section_cl: f64,
 }
 
+/// One point of the tether's shape.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+pub struct TetherPointDto {
+    pub altitude_m: f64,
+    /// Horizontal offset from the balloon along the wind (O frame x), m.
+    pub along_wind_offset_m: f64,
+    /// Horizontal offset from the balloon across the wind (O frame z), m.
+    pub cross_wind_offset_m: f64,
+}
+
+/// The tether with mass and drag (present when the line has either).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+pub struct TetherReportDto {
+    /// The line's force on the balloon, O frame [along wind, up, cross wind], N.
+    pub top_tension_n: [f64; 3],
+    pub top_tension_magnitude_n: f64,
+    /// The line's pull on the sail, O frame, N.
+    pub bottom_tension_n: [f64; 3],
+    pub bottom_tension_magnitude_n: f64,
+    /// The line's weight, N.
+    pub weight_n: f64,
+    /// Magnitude of the air's total force on the line, N, and its O-frame components.
+    pub drag_n: f64,
+    pub drag_vector_n: [f64; 3],
+    /// Angles of the line from the vertical at the balloon and at the sail, degrees.
+    pub top_inclination_deg: f64,
+    pub bottom_inclination_deg: f64,
+    /// Eleven points from the sail up to the balloon.
+    pub shape: Vec<TetherPointDto>,
+    /// Guidance of the same request with a massless, dragless line minus this one, N
+    /// (when `tether.compare_massless`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guidance_lost_n: Option<f64>,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct FlagsDto {
     pub stall: bool,
@@ -766,6 +871,8 @@ pub struct AnalysisResponse {
     pub aero: AeroDto,
     pub flags: FlagsDto,
     pub solver: SolverReportDto,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tether: Option<TetherReportDto>,
 }
 
 /// Why an analysis produced no answer.
@@ -860,7 +967,70 @@ const EQUATIONS: [&str; 11] = [
 pub fn analyze(p: &AnalysisProblem) -> Result<AnalysisResponse, AnalysisError> {
     let eq = p.problem.solve(&p.options).map_err(no_equilibrium)?;
     let stability = stability_of(&p.problem, &eq).map_err(no_equilibrium)?;
-    Ok(response(&p.problem, &eq, &stability))
+    let mut r = response(&p.problem, &eq, &stability);
+    if let Some(report) = r.tether.as_mut()
+        && p.compare_massless
+    {
+        let mut straight = p.problem.clone();
+        straight.cable = None;
+        let massless = straight.solve(&p.options).map_err(no_equilibrium)?;
+        let straight_response = response(&straight, &massless, &stability);
+        report.guidance_lost_n =
+            Some(straight_response.guidance.cross_wind_force_n - r.guidance.cross_wind_force_n);
+    }
+    Ok(r)
+}
+
+/// The tether report of a line with mass or drag, from a march that keeps its points.
+fn tether_report(
+    problem: &Problem,
+    eq: &Equilibrium,
+    to_o: &dyn Fn(Vec3) -> [f64; 3],
+) -> Option<TetherReportDto> {
+    let cable = problem.cable.filter(|c| !c.is_ideal())?;
+    let s = &eq.state;
+    let ground = [
+        s.wind_balloon_mps[0] + s.drift_mps[0],
+        s.wind_balloon_mps[1] + s.drift_mps[1],
+    ];
+    let start = sailtrim_physics::tether::LineStart {
+        length_m: problem.tether_length_m,
+        bottom_altitude_m: s.tether_point_altitude_m,
+        bottom_tension_n: -s.tension_at_sail_n,
+        ground_velocity_mps: ground,
+    };
+    let line =
+        sailtrim_physics::tether::integrate(&cable, &start, &problem.wind, &problem.gravity, true)
+            .ok()?;
+    let top = line.points.last()?.position_m;
+    let inclination = |t: Vec3| (t.z.abs() / t.norm()).clamp(-1.0, 1.0).acos().to_degrees();
+    let n = line.points.len() - 1;
+    let shape = (0..=10)
+        .map(|k| {
+            let p = line.points[k * n / 10].position_m;
+            let o = to_o(p - top);
+            TetherPointDto {
+                altitude_m: p.z,
+                along_wind_offset_m: o[0],
+                cross_wind_offset_m: o[2],
+            }
+        })
+        .collect();
+    let bottom = -s.tension_at_sail_n;
+    let top_force = line.force_on_balloon_n;
+    Some(TetherReportDto {
+        top_tension_n: to_o(top_force),
+        top_tension_magnitude_n: top_force.norm(),
+        bottom_tension_n: to_o(bottom),
+        bottom_tension_magnitude_n: bottom.norm(),
+        weight_n: line.weight_n,
+        drag_n: line.drag_n.norm(),
+        drag_vector_n: to_o(line.drag_n),
+        top_inclination_deg: inclination(top_force),
+        bottom_inclination_deg: inclination(bottom),
+        shape,
+        guidance_lost_n: None,
+    })
 }
 
 fn response(problem: &Problem, eq: &Equilibrium, st: &Stability) -> AnalysisResponse {
@@ -892,6 +1062,8 @@ fn response(problem: &Problem, eq: &Equilibrium, st: &Stability) -> AnalysisResp
     } else {
         "none"
     };
+    let to_o = |v: Vec3| [along([v.x, v.y]), v.z, across([v.x, v.y])];
+    let tether = tether_report(problem, eq, &to_o);
     let (coefficients, derivatives, span_efficiency) = match &problem.aero {
         SailAero::Lattice(l) => {
             let c = l.condition(s.alpha_rad, s.beta_rad, s.elevator_rad);
@@ -955,8 +1127,25 @@ fn response(problem: &Problem, eq: &Equilibrium, st: &Stability) -> AnalysisResp
             balloon_volume_m3: problem.balloon.volume_m3,
             dynamic_pressure_pa: s.dynamic_pressure_pa,
             airspeed_mps: s.airspeed_mps,
-            tether_inclination_deg: (-t.z / tension).clamp(-1.0, 1.0).acos().to_degrees(),
-            sail_offset_m: [along(th) * offset, across(th) * offset],
+            // A cable's chord from the balloon to the sail; a straight tether's direction.
+            tether_inclination_deg: match &tether {
+                Some(r) => {
+                    let sail = &r.shape[0];
+                    let drop = s.balloon_altitude_m - sail.altitude_m;
+                    sail.along_wind_offset_m
+                        .hypot(sail.cross_wind_offset_m)
+                        .atan2(drop)
+                        .to_degrees()
+                }
+                None => (-t.z / tension).clamp(-1.0, 1.0).acos().to_degrees(),
+            },
+            sail_offset_m: match &tether {
+                Some(r) => [
+                    r.shape[0].along_wind_offset_m,
+                    r.shape[0].cross_wind_offset_m,
+                ],
+                None => [along(th) * offset, across(th) * offset],
+            },
             chord_reynolds_number: s.sail_density_kg_m3 * s.airspeed_mps * chord
                 / s.sail_viscosity_pa_s,
             mach: s.airspeed_mps / s.sail_speed_of_sound_mps,
@@ -984,6 +1173,7 @@ fn response(problem: &Problem, eq: &Equilibrium, st: &Stability) -> AnalysisResp
             continuation_steps: eq.solver.continuation_steps,
             evaluations: eq.solver.evaluations,
         },
+        tether,
     }
 }
 

@@ -12,6 +12,7 @@ pub mod closed_form;
 pub mod equilibrium;
 pub mod frames;
 pub mod geometry;
+pub mod tether;
 pub mod vector;
 pub mod vlm;
 pub mod wind;

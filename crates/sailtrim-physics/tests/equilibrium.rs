@@ -113,6 +113,7 @@ fn reference_problem(control: ControlMode) -> Problem {
             drag_coefficient: 0.47,
         },
         tether_length_m: 15_000.0,
+        cable: None,
         wind: shear_wind([1.0, 0.0], 10.0, 30.0),
         control,
         gravity: GravityModel::default(),
@@ -192,6 +193,7 @@ fn two_d_problem(mass_kg: f64, y_cm: f64, y_l: f64, alpha_rad: f64, radius_m: f6
             drag_coefficient: 0.47,
         },
         tether_length_m: 15_000.0,
+        cable: None,
         wind: shear_wind([1.0, 0.0], 10.0, 30.0),
         control: ControlMode::Alpha(alpha_rad),
         gravity: GravityModel::default(),
@@ -953,5 +955,169 @@ fn in_the_two_dimensional_limit_the_full_model_margin_is_the_tether_corrected_cl
             st.static_margin
         );
         assert_eq!(st.stable, expected > 0.0);
+    }
+}
+
+// ---------- the tether with mass and drag (issue 6) ----------
+
+mod cable {
+    use super::*;
+    use sailtrim_physics::atmosphere::GravityModel;
+    use sailtrim_physics::tether::{Cable, LineStart, integrate};
+
+    fn line(linear_density_kg_m: f64, diameter_m: f64, steps: usize) -> Cable {
+        Cable {
+            linear_density_kg_m,
+            diameter_m,
+            normal_drag_coefficient: Cable::DEFAULT_NORMAL_DRAG,
+            tangential_drag_coefficient: Cable::DEFAULT_TANGENTIAL_DRAG,
+            steps,
+        }
+    }
+
+    fn solved(p: &Problem) -> sailtrim_physics::equilibrium::Equilibrium {
+        p.solve(&SolverOptions::default())
+            .expect("the reference design converges")
+    }
+
+    fn guidance(e: &sailtrim_physics::equilibrium::Equilibrium) -> f64 {
+        // The reference wind blows towards the east: cross-wind right is south.
+        -e.state.tension_on_balloon_n.y
+    }
+
+    /// Uniform gravity g0 (a huge, heavy Earth), for comparing with the analytic catenary.
+    fn uniform_gravity() -> GravityModel {
+        let radius = 1e15;
+        GravityModel {
+            gravitational_constant: 6.67430e-11,
+            earth_mass_kg: 9.80665 * radius * radius / 6.67430e-11,
+            earth_radius_m: radius,
+        }
+    }
+
+    #[test]
+    fn a_line_without_mass_or_drag_is_the_straight_tether_to_round_off() {
+        // The march itself: a weightless, dragless line is straight with constant tension.
+        let t0 = Vec3::new(-30.0, 110.0, 460.0);
+        let wind = reference_problem(ControlMode::LiftCoefficient(0.8)).wind;
+        let start = LineStart {
+            length_m: 15_000.0,
+            bottom_altitude_m: 20_000.0,
+            bottom_tension_n: t0,
+            ground_velocity_mps: [29.0, -2.0],
+        };
+        let sol = integrate(
+            &line(0.0, 0.0, 200),
+            &start,
+            &wind,
+            &GravityModel::default(),
+            false,
+        )
+        .unwrap();
+        assert!((sol.force_on_balloon_n + t0).norm() < 1e-12 * t0.norm());
+        let expected = t0 * (15_000.0 / t0.norm());
+        assert!((sol.top_m - Vec3::new(0.0, 0.0, 20_000.0) - expected).norm() < 1e-9 * 15_000.0);
+        // The equilibrium: a line with a vanishing mass gives the straight tether's answer.
+        let straight = solved(&reference_problem(ControlMode::LiftCoefficient(0.8)));
+        let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+        p.cable = Some(line(1e-15, 0.0, 50));
+        let nearly = solved(&p);
+        assert!(nearly.state.cable.is_some(), "the cable model was used");
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+        assert!(rel(guidance(&nearly), guidance(&straight)) < 1e-9);
+        assert!((nearly.state.sail_altitude_m - straight.state.sail_altitude_m).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_heavy_line_without_drag_is_the_analytic_catenary() {
+        let lambda = 0.002;
+        let w = lambda * 9.80665;
+        let length = 15_000.0;
+        let t0 = Vec3::new(0.0, 120.0, 470.0);
+        let wind = reference_problem(ControlMode::LiftCoefficient(0.8)).wind;
+        let start = LineStart {
+            length_m: length,
+            bottom_altitude_m: 20_000.0,
+            bottom_tension_n: t0,
+            ground_velocity_mps: [0.0, 0.0],
+        };
+        let sol = integrate(
+            &line(lambda, 0.0, 400),
+            &start,
+            &wind,
+            &uniform_gravity(),
+            true,
+        )
+        .unwrap();
+        // Catenary with constant horizontal tension H and vertical V(s) = V0 + w·s.
+        let h = t0.y;
+        let v0 = t0.z;
+        let x = |s: f64| h / w * (((v0 + w * s) / h).asinh() - (v0 / h).asinh());
+        let z = |s: f64| {
+            h / w * ((1.0 + ((v0 + w * s) / h).powi(2)).sqrt() - (1.0 + (v0 / h).powi(2)).sqrt())
+        };
+        for p in sol.points.iter().step_by(40) {
+            let s = p.arc_m;
+            assert!((p.position_m.y - x(s)).abs() < 1e-6, "x at s = {s}");
+            assert!(
+                (p.position_m.z - 20_000.0 - z(s)).abs() < 1e-6,
+                "z at s = {s}"
+            );
+            assert!(
+                (p.tension_n.y - h).abs() < 1e-9 * h
+                    && (p.tension_n.z - (v0 + w * s)).abs() < 1e-9 * v0
+            );
+        }
+        let top = -sol.force_on_balloon_n;
+        assert!((top.z - (v0 + w * length)).abs() < 1e-9 * top.z);
+    }
+
+    #[test]
+    fn the_end_tensions_differ_by_the_integrated_weight_and_drag() {
+        let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+        p.cable = Some(line(0.0015, 0.0015, 200));
+        let e = solved(&p);
+        let c = e.state.cable.as_ref().unwrap();
+        let bottom = -e.state.tension_at_sail_n; // T(0), up the line
+        let top = -e.state.tension_on_balloon_n; // T(ℓ)
+        let expected = bottom + Vec3::Z * c.weight_n - c.drag_n;
+        assert!(
+            (top - expected).norm() < 1e-9 * top.norm(),
+            "{top:?} vs {expected:?}"
+        );
+        // The weight is λ·g integrated over the line: about λ·ℓ·g(h).
+        assert!(
+            (c.weight_n / (0.0015 * 15_000.0 * 9.73) - 1.0).abs() < 0.01,
+            "{}",
+            c.weight_n
+        );
+    }
+
+    #[test]
+    fn halving_the_step_changes_the_guidance_by_less_than_a_millionth() {
+        let g = |steps| {
+            let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+            p.cable = Some(line(0.0015, 0.0015, steps));
+            guidance(&solved(&p))
+        };
+        let (coarse, fine) = (g(200), g(400));
+        assert!(((coarse - fine) / fine).abs() < 1e-6, "{coarse} vs {fine}");
+    }
+
+    #[test]
+    fn more_line_mass_lowers_the_sail_and_more_drag_lowers_the_guidance() {
+        let solve_with = |lambda: f64, d: f64| {
+            let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
+            p.cable = Some(line(lambda, d, 200));
+            solved(&p)
+        };
+        let light = solve_with(0.0005, 0.0);
+        let heavy = solve_with(0.002, 0.0);
+        assert!(heavy.state.sail_altitude_m < light.state.sail_altitude_m - 10.0);
+        let thin = solve_with(0.0, 0.0008);
+        let thick = solve_with(0.0, 0.0016);
+        assert!(guidance(&thick) < guidance(&thin) - 1.0);
+        let straight = solved(&reference_problem(ControlMode::LiftCoefficient(0.8)));
+        assert!(guidance(&thin) < guidance(&straight));
     }
 }

@@ -74,6 +74,9 @@ pub struct Problem {
     pub aero: SailAero,
     pub balloon: BalloonSpec,
     pub tether_length_m: f64,
+    /// The tether's mass and drag; `None` (or a line with neither) is the
+    /// thesis's straight, massless tether.
+    pub cable: Option<crate::tether::Cable>,
     pub wind: WindProfile,
     pub control: ControlMode,
     pub gravity: GravityModel,

@@ -102,6 +102,22 @@ pub(super) fn solve(
     let mut steps_used = 0;
     if out.reason != StopReason::Converged
         && out.reason != StopReason::DeadlineExceeded
+        && problem.cable.is_some()
+    {
+        // A line with mass and drag: start again from the straight tether's answer.
+        let mut straight = problem.clone();
+        straight.cable = None;
+        let s = newton(&straight, mass, x0, options, &mut evaluations);
+        if s.reason == StopReason::Converged {
+            let o = newton(problem, mass, s.x, options, &mut evaluations);
+            if o.reason == StopReason::Converged || o.reason == StopReason::DeadlineExceeded {
+                out = o;
+                steps_used = 1;
+            }
+        }
+    }
+    if out.reason != StopReason::Converged
+        && out.reason != StopReason::DeadlineExceeded
         && options.continuation_steps > 0
     {
         // Continuation: approach the commanded control from a gentle one.

@@ -67,7 +67,7 @@ fn total_moment(
         .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
     let moment = geometry_to_body(loads.moment_cm_per_q_m3) * s.dynamic_pressure_pa;
     let arm = geometry_to_body(problem.sail.tether_point_m - problem.sail.center_of_mass_m);
-    let tension_f = f_e.apply(s.tension_on_balloon_n);
+    let tension_f = f_e.apply(s.tension_at_sail_n);
     Ok((moment + arm.cross(-tension_f), loads.cl))
 }
 

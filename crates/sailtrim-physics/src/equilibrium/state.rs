@@ -10,6 +10,7 @@ use super::aero::AeroLoads;
 use super::{ControlMode, EquilibriumError, Problem};
 use crate::atmosphere::us76;
 use crate::frames::{Mat3, attitude, geometry_to_body, wind_frame};
+use crate::tether::{LineStart, integrate};
 use crate::vector::Vec3;
 
 /// Names of the unknowns (and of the residual rows in the same order:
@@ -40,6 +41,12 @@ pub struct State {
     pub balloon_altitude_m: f64,
     /// Tether force on the balloon, east–north–up, N.
     pub tension_on_balloon_n: Vec3,
+    /// The tether's pull at the sail end in the same convention (the sail
+    /// feels its negative), N; equal to the force on the balloon for a
+    /// massless, dragless tether.
+    pub tension_at_sail_n: Vec3,
+    /// The line with mass and drag, when modelled.
+    pub cable: Option<crate::tether::CableSolution>,
     /// Balloon velocity relative to its surrounding air (east, north), m/s.
     pub drift_mps: [f64; 2],
     /// Wind at the balloon and at the sail (east, north), m/s.
@@ -165,11 +172,29 @@ impl Problem {
             (air_b.density_kg_m3 * self.balloon.volume_m3 - balloon_mass_kg) * g.gravity_mps2(h_b);
         let h_t = h_s + e_f.apply(arm_f).z;
         let t_norm = tension.norm();
-        let tether = if t_norm > 0.0 {
-            h_b - h_t - self.tether_length_m * (-t_u) / t_norm
-        } else {
-            h_b - h_t - self.tether_length_m
+        // The balloon feels the tether's top force; the line ends at its altitude.
+        let (top, tether, cable) = match self.cable.filter(|c| !c.is_ideal()) {
+            None => {
+                let tether = if t_norm > 0.0 {
+                    h_b - h_t - self.tether_length_m * (-t_u) / t_norm
+                } else {
+                    h_b - h_t - self.tether_length_m
+                };
+                (tension, tether, None)
+            }
+            Some(c) => {
+                let ground = [wind_b.velocity_mps[0] + v_e, wind_b.velocity_mps[1] + v_n];
+                let start = LineStart {
+                    length_m: self.tether_length_m,
+                    bottom_altitude_m: h_t,
+                    bottom_tension_n: -tension,
+                    ground_velocity_mps: ground,
+                };
+                let line = integrate(&c, &start, &self.wind, g, false)?;
+                (line.force_on_balloon_n, h_b - line.top_m.z, Some(line))
+            }
         };
+        let (t_e, t_n, t_u) = (top.x, top.y, top.z);
         let control = match self.control {
             ControlMode::Alpha(a) => alpha - a,
             ControlMode::LiftCoefficient(c) => loads.cl - c,
@@ -196,7 +221,9 @@ impl Problem {
             elevator_rad: de,
             sail_altitude_m: h_s,
             balloon_altitude_m: h_b,
-            tension_on_balloon_n: tension,
+            tension_on_balloon_n: top,
+            tension_at_sail_n: tension,
+            cable,
             drift_mps: [v_e, v_n],
             wind_balloon_mps: wind_b.velocity_mps,
             wind_sail_mps: wind_s.velocity_mps,
