@@ -112,21 +112,9 @@ fn closed_forms(p: &Problem) -> Result<EstimateResponse, String> {
     let v = (wb[0] - ws[0]).hypot(wb[1] - ws[1]);
     let q = 0.5 * air_s.density_kg_m3 * v * v;
     let weight = sail.mass_kg * g.gravity_mps2(h_s);
-    let (area, chord, span) = p.aero.reference();
-    let y_t = sail.tether_point_m.y;
-    let y_cm = (sail.center_of_mass_m.y - y_t).abs();
-    let y_l = match p.aero.lattice() {
-        Some(l) => {
-            let (n, d) = l.strips.iter().fold((0.0, 0.0), |(n, d), s| {
-                (
-                    n + s.area_m2 * (s.quarter_chord_m().y - y_t).abs(),
-                    d + s.area_m2,
-                )
-            });
-            n / d
-        }
-        None => 0.5 * span,
-    };
+    let (area, chord, _) = p.aero.reference();
+    let y_cm = p.mass_arm_m();
+    let y_l = p.planform_lift_arm_m();
     let ratio = y_cm / y_l;
     let balloon = Balloon::new(mass_b, p.balloon.volume_m3, p.balloon.drag_coefficient)
         .map_err(|e| e.to_string())?;

@@ -264,6 +264,30 @@ impl Problem {
         }
     }
 
+    /// Spanwise distance from the tether point to the centre of mass, m.
+    pub fn mass_arm_m(&self) -> f64 {
+        (self.sail.center_of_mass_m.y - self.sail.tether_point_m.y).abs()
+    }
+
+    /// Spanwise distance from the tether point to the planform's centre of
+    /// area, m: the centre of lift of the closed forms and the solver's start.
+    /// The derivative model has no planform: half its reference span.
+    pub fn planform_lift_arm_m(&self) -> f64 {
+        let y_t = self.sail.tether_point_m.y;
+        match self.aero.lattice() {
+            Some(l) => {
+                let (moment, area) = l.strips.iter().fold((0.0, 0.0), |(m, a), s| {
+                    (
+                        m + s.area_m2 * (s.quarter_chord_m().y - y_t).abs(),
+                        a + s.area_m2,
+                    )
+                });
+                moment / area
+            }
+            None => 0.5 * self.aero.reference().2,
+        }
+    }
+
     /// The balloon as a body of `mass_kg` (see [`crate::balloon`]).
     pub(crate) fn balloon_body(&self, mass_kg: f64) -> Balloon {
         Balloon {

@@ -134,13 +134,11 @@ pub(super) fn solve(
                 ControlMode::Elevator(d) => ControlMode::Elevator(d * s),
             };
             if k == 1 {
-                match start(&p, mass, &mut evaluations) {
-                    Ok(x1) => x = x1,
-                    Err(_) => {
-                        failed = None;
-                        break;
-                    }
-                }
+                // No start for the gentlest control: keep the direct solve's failure.
+                let Ok(x1) = start(&p, mass, &mut evaluations) else {
+                    break;
+                };
+                x = x1;
             }
             let o = newton(&p, mass, x, options, &mut evaluations);
             steps_used = k;
@@ -308,7 +306,7 @@ fn start(
         let loads = aero(alpha, 0.0, de, evaluations)?;
         let weight = sail.mass_kg * g.gravity_mps2(h_s);
         let lift = loads.cl * q * problem.aero.reference().0;
-        let ratio = lift_arm_ratio(problem, &loads);
+        let ratio = problem.planform_lift_arm_m() / problem.mass_arm_m().max(1e-6);
         let theta_x = -(ratio * lift / weight).clamp(-0.95, 0.95).asin();
         let theta_y = -alpha;
         let e_f = wind_frame(va).mul(&attitude(theta_x, theta_y, 0.0));
@@ -355,29 +353,6 @@ fn trim_elevator(
     } else {
         0.0
     })
-}
-
-/// y_l / y_cm: spanwise distance from the tether point to the centre of lift
-/// over that to the centre of mass.
-pub(crate) fn lift_arm_ratio(problem: &Problem, _loads: &super::AeroLoads) -> f64 {
-    let sail = &problem.sail;
-    let y_cm = (sail.center_of_mass_m.y - sail.tether_point_m.y)
-        .abs()
-        .max(1e-6);
-    let y_l = match problem.aero.lattice() {
-        Some(l) => {
-            // Centre of area of the lattice as the centre of lift estimate.
-            let (num, den) = l.strips.iter().fold((0.0, 0.0), |(n, d), s| {
-                (
-                    n + s.area_m2 * (s.quarter_chord_m().y - sail.tether_point_m.y).abs(),
-                    d + s.area_m2,
-                )
-            });
-            num / den
-        }
-        None => 0.5 * problem.aero.reference().2,
-    };
-    y_l / y_cm
 }
 
 fn newton(

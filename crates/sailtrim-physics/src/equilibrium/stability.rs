@@ -98,12 +98,12 @@ pub fn analyze(problem: &Problem, eq: &Equilibrium) -> Result<Stability, Equilib
     // sail would pivot about its CM, not about x_eff (physics.md §8).
     let cm_alpha = -pitch_stiffness(&k).unwrap_or(k[1][1]) / qsc;
     let cl_alpha = (clp - clm) / (2.0 * h);
-    let eigen = Mat3Eigen::of(&k);
+    let eigen = eigenvalues(&k);
     let stable = eigen.iter().all(|e| e[0] > 0.0);
 
     let sail = &problem.sail;
     let lift_arm = centre_of_lift_arm(problem, eq)?;
-    let mass_arm = (sail.center_of_mass_m.y - sail.tether_point_m.y).abs();
+    let mass_arm = problem.mass_arm_m();
     let ratio = lift_arm / mass_arm;
     let x_np = neutral_point(problem, eq, cl_alpha)?;
     let x_eff = (1.0 - ratio) * sail.tether_point_m.x + ratio * sail.center_of_mass_m.x;
@@ -188,19 +188,15 @@ fn centre_of_lift_arm(problem: &Problem, eq: &Equilibrium) -> Result<f64, Equili
     }
 }
 
-/// Eigenvalues of a real 3 × 3 matrix.
-struct Mat3Eigen;
-
-impl Mat3Eigen {
-    fn of(k: &[[f64; 3]; 3]) -> Vec<[f64; 2]> {
-        let m = faer::Mat::<f64>::from_fn(3, 3, |i, j| k[i][j]);
-        match m.eigenvalues() {
-            Ok(v) => {
-                let mut e: Vec<[f64; 2]> = v.iter().map(|c| [c.re, c.im]).collect();
-                e.sort_by(|a, b| a[0].total_cmp(&b[0]));
-                e
-            }
-            Err(_) => vec![[f64::NAN, 0.0]; 3],
+/// Eigenvalues of a real 3 × 3 matrix as (real, imaginary), by real part.
+fn eigenvalues(k: &[[f64; 3]; 3]) -> Vec<[f64; 2]> {
+    let m = faer::Mat::<f64>::from_fn(3, 3, |i, j| k[i][j]);
+    match m.eigenvalues() {
+        Ok(v) => {
+            let mut e: Vec<[f64; 2]> = v.iter().map(|c| [c.re, c.im]).collect();
+            e.sort_by(|a, b| a[0].total_cmp(&b[0]));
+            e
         }
+        Err(_) => vec![[f64::NAN, 0.0]; 3],
     }
 }

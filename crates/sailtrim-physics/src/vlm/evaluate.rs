@@ -414,7 +414,6 @@ impl VlmSystem {
         let (sa, ca) = condition.alpha_rad.sin_cos();
         let (sb, cb) = condition.beta_rad.sin_cos();
         let r = &self.lattice.reference;
-        let omega = self.body_rates(condition, condition.alpha_rad);
         // Body rates turn with α through the stability axes: ∂Ω/∂α.
         let domega_dalpha = {
             let p_s = condition.roll_rate * 2.0 / r.span_m;
@@ -423,7 +422,6 @@ impl VlmSystem {
             let dr_b = p_s * ca - r_s * sa;
             Vec3::new(-dp_b, 0.0, -dr_b)
         };
-        let _ = omega;
         let base = |v: Vec3, w: Vec3| [v.x, v.y, v.z, w.x, w.y, w.z];
         let dv_alpha = Vec3::new(-sa * cb, 0.0, ca * cb);
         let dv_beta = Vec3::new(-ca * sb, -cb, -sa * sb);

@@ -267,3 +267,97 @@ pub(crate) fn dot3(u: &[f64], v: &[f64], w: &[f64], g: &[f64]) -> [f64; 3] {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::mesh::Lattice;
+    use crate::geometry::parametric::{ParametricSail, TailParams, WingParams};
+    use crate::geometry::{Camber, GeometryLimits};
+    use crate::vlm::kernel::{horseshoe, horseshoe_cored};
+
+    /// A wing and a tail: two components, so both row kernels run.
+    fn lattice() -> Lattice {
+        let sail = ParametricSail {
+            wing: WingParams {
+                span_m: 8.0,
+                root_chord_m: 1.6,
+                tip_chord_m: 1.0,
+                quarter_chord_sweep_rad: 0.1,
+                camber: Camber::FlatPlate,
+                tip_twist_rad: 0.0,
+                profile_polar: None,
+                chordwise_panels: 4,
+                spanwise_panels: 9,
+            },
+            tail: Some(TailParams {
+                span_m: 3.0,
+                chord_m: 0.8,
+                arm_m: 4.0,
+                spanwise_center_m: 4.0,
+                normal_offset_m: 0.05,
+                elevator_chord_fraction: 0.35,
+                camber: Camber::FlatPlate,
+                profile_polar: None,
+                chordwise_panels: 3,
+                spanwise_panels: 5,
+            }),
+        };
+        Lattice::new(&sail.to_geometry().unwrap(), &GeometryLimits::default()).unwrap()
+    }
+
+    #[test]
+    fn the_vectorised_rows_equal_the_reference_kernels() {
+        let lattice = lattice();
+        for mach in [0.0, 0.5] {
+            let inv_beta = 1.0 / (1.0f64 - mach * mach).sqrt();
+            let h = Horseshoes::new(&lattice, inv_beta, 2.0);
+            assert_eq!(h.components.len(), 2);
+            let mut row = Row::new(lattice.panel_count());
+            // Control points and bound midpoints of both surfaces, and a point off the lattice.
+            let mut points: Vec<(Vec3, usize)> = Vec::new();
+            for (c, range) in h.components.iter().enumerate() {
+                for i in range.clone().step_by(7) {
+                    points.push((lattice.panels[i].control_point, c));
+                    points.push((lattice.panels[i].bound_midpoint(), c));
+                }
+            }
+            points.push((Vec3::new(2.0, 3.3, 0.7), 0));
+            for (p, own) in points {
+                h.row(p, own, &mut row);
+                for (c, range) in h.components.iter().enumerate() {
+                    for j in range.clone() {
+                        let panel = &lattice.panels[j];
+                        let expected = if c == own {
+                            horseshoe(p, panel.bound_a, panel.bound_b, inv_beta)
+                        } else {
+                            let width = lattice.strips[panel.strip].width_m;
+                            horseshoe_cored(p, panel.bound_a, panel.bound_b, inv_beta, 2.0 * width)
+                        };
+                        let got = Vec3::new(row.u[j], row.v[j], row.w[j]);
+                        assert!(
+                            (got - expected).norm() <= 1e-12 * (1.0 + expected.norm()),
+                            "panel {j} at {p:?}: {got:?} vs {expected:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_fused_dot_products_equal_plain_sums() {
+        let n = 37;
+        let f = |k: usize, s: f64| {
+            (0..n)
+                .map(|j| ((j * k) as f64 * s).sin())
+                .collect::<Vec<_>>()
+        };
+        let (u, v, w, g) = (f(1, 0.3), f(2, 0.7), f(3, 1.1), f(5, 0.2));
+        let plain = |a: &[f64]| a.iter().zip(&g).map(|(x, y)| x * y).sum::<f64>();
+        let got = dot3(&u, &v, &w, &g);
+        for (d, e) in got.iter().zip([plain(&u), plain(&v), plain(&w)]) {
+            assert!((d - e).abs() < 1e-13);
+        }
+    }
+}
