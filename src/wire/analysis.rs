@@ -517,7 +517,7 @@ impl AnalysisRequest {
                 let system = VlmSystem::new(lattice, mach)
                     .map_err(|e| InputError::field("/sail/geometry", e.to_string()))?;
                 SailAero::Lattice(Box::new(LatticeAero {
-                    system,
+                    system: std::sync::Arc::new(system),
                     elevator,
                     fixed_controls_rad: fixed,
                     center_of_mass_m: cm,
@@ -1037,13 +1037,7 @@ fn response(problem: &Problem, eq: &Equilibrium, st: &Stability) -> AnalysisResp
     let s = &eq.state;
     // The O frame: x along the wind at the balloon (east if calm), y up, z = x × y.
     let wb = s.wind_balloon_mps;
-    let speed_b = wb[0].hypot(wb[1]);
-    let ox = if speed_b > 1e-9 {
-        [wb[0] / speed_b, wb[1] / speed_b]
-    } else {
-        [1.0, 0.0]
-    };
-    let oz = [ox[1], -ox[0]];
+    let (ox, oz) = s.o_frame_axes();
     let along = |v: [f64; 2]| v[0] * ox[0] + v[1] * ox[1];
     let across = |v: [f64; 2]| v[0] * oz[0] + v[1] * oz[1];
     let t = s.tension_on_balloon_n;

@@ -105,7 +105,7 @@ fn reference_problem(control: ControlMode) -> Problem {
             elevator: Some(0),
             fixed_controls_rad: vec![0.0],
             center_of_mass_m: cm,
-            system,
+            system: std::sync::Arc::new(system),
         })),
         balloon: BalloonSpec {
             mass: BalloonMass::FloatAltitude(35_000.0),

@@ -6,6 +6,8 @@
 //! gives positive lift along the wing normal +z for a positively cambered
 //! wing.
 
+use std::sync::Arc;
+
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 use crate::vlm::{Condition, VlmError, VlmSystem};
@@ -62,7 +64,8 @@ pub struct DerivativeModel {
 /// The vortex lattice with the elevator and the centre of mass picked out.
 #[derive(Debug, Clone)]
 pub struct LatticeAero {
-    pub system: VlmSystem,
+    /// Shared: a sweep over anything but the geometry reuses one factorization.
+    pub system: Arc<VlmSystem>,
     /// Index of the control that the equilibrium moves (the elevator).
     pub elevator: Option<usize>,
     /// Fixed deflections of every control (the elevator's entry is replaced).

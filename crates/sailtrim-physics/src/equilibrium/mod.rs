@@ -309,6 +309,17 @@ impl Problem {
     /// Solves for the equilibrium.
     pub fn solve(&self, options: &SolverOptions) -> Result<Equilibrium, EquilibriumError> {
         self.validate()?;
-        newton::solve(self, options)
+        newton::solve(self, options, None)
+    }
+
+    /// Solves starting from a neighbouring state (continuation along a
+    /// sweep), falling back to the cold start when Newton fails from there.
+    pub fn solve_from(
+        &self,
+        options: &SolverOptions,
+        previous: &State,
+    ) -> Result<Equilibrium, EquilibriumError> {
+        self.validate()?;
+        newton::solve(self, options, Some(previous))
     }
 }

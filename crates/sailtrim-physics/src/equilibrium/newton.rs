@@ -94,9 +94,19 @@ struct Outcome {
 pub(super) fn solve(
     problem: &Problem,
     options: &SolverOptions,
+    warm: Option<&State>,
 ) -> Result<Equilibrium, EquilibriumError> {
     let mass = problem.balloon_mass_kg()?;
     let mut evaluations = 0;
+    // A neighbouring answer (the previous point of a sweep) is tried first;
+    // if Newton fails from there, the cold start below takes over.
+    if let Some(previous) = warm {
+        let x = problem.scale(&previous.unknowns());
+        let out = newton(problem, mass, x, options, &mut evaluations);
+        if out.reason == StopReason::Converged || out.reason == StopReason::DeadlineExceeded {
+            return finish(problem, mass, out, 0, evaluations);
+        }
+    }
     let x0 = start(problem, mass, &mut evaluations)?;
     let mut out = newton(problem, mass, x0, options, &mut evaluations);
     let mut steps_used = 0;
@@ -155,6 +165,17 @@ pub(super) fn solve(
             out = f;
         }
     }
+    finish(problem, mass, out, steps_used, evaluations)
+}
+
+/// The equilibrium from a finished Newton run, or why there is none.
+fn finish(
+    problem: &Problem,
+    mass: f64,
+    out: Outcome,
+    steps_used: usize,
+    evaluations: usize,
+) -> Result<Equilibrium, EquilibriumError> {
     if out.reason == StopReason::DeadlineExceeded {
         return Err(EquilibriumError::DeadlineExceeded {
             iterations: out.iterations,

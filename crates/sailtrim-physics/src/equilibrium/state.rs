@@ -79,6 +79,49 @@ pub struct State {
     pub residuals: [f64; 11],
 }
 
+impl State {
+    /// The eleven unknowns (unscaled, in the order of [`UNKNOWNS`]): the
+    /// point a neighbouring solve can start from.
+    pub fn unknowns(&self) -> [f64; 11] {
+        let [tx, ty, tz] = self.theta_rad;
+        let t = self.tension_at_sail_n;
+        [
+            tx,
+            ty,
+            tz,
+            self.elevator_rad,
+            self.sail_altitude_m,
+            t.x,
+            t.y,
+            t.z,
+            self.drift_mps[0],
+            self.drift_mps[1],
+            self.balloon_altitude_m,
+        ]
+    }
+
+    /// Horizontal unit vectors (east, north) of the O frame: x along the
+    /// wind at the balloon (east in a calm), z across it, to the right
+    /// looking downwind.
+    pub fn o_frame_axes(&self) -> ([f64; 2], [f64; 2]) {
+        let wb = self.wind_balloon_mps;
+        let speed = wb[0].hypot(wb[1]);
+        let ox = if speed > 1e-9 {
+            [wb[0] / speed, wb[1] / speed]
+        } else {
+            [1.0, 0.0]
+        };
+        (ox, [ox[1], -ox[0]])
+    }
+
+    /// The balloon's velocity through its air across the wind (O frame z,
+    /// right of the wind looking downwind), m/s: what the sail is for.
+    pub fn cross_wind_drift_mps(&self) -> f64 {
+        let (_, oz) = self.o_frame_axes();
+        self.drift_mps[0] * oz[0] + self.drift_mps[1] * oz[1]
+    }
+}
+
 impl Problem {
     /// Scale of the residual forces: the sail's weight at standard gravity, N.
     pub(crate) fn weight_scale_n(&self) -> f64 {
