@@ -10,9 +10,12 @@ use sailtrim_physics::geometry::GeometryLimits;
 
 use crate::reference;
 use crate::serve::ServeArgs;
+use crate::sweep::SweepSettings;
 use crate::wire::analysis::{self, AnalysisError, AnalysisLimits, AnalysisRequest};
 use crate::wire::estimate;
 use crate::wire::geometry::GeometryDto;
+use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResultDto};
+use crate::wire::table;
 use crate::wire::vlm::{VlmRequest, analyze};
 use crate::wire::{InputError, atmosphere::atmosphere, from_json};
 
@@ -64,6 +67,39 @@ pub enum Command {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
         file: Option<String>,
     },
+    /// A parametric sweep (the body of `POST /v1/sweep`), written as CSV, NDJSON or JSON.
+    Sweep(SweepArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// JSON sweep request (`-` for standard input).
+    pub file: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    pub format: SweepFormat,
+    /// Write here instead of standard output.
+    #[arg(long, short)]
+    pub output: Option<PathBuf>,
+    /// Solver threads (default: one per core).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Most points accepted.
+    #[arg(long, default_value_t = 100_000)]
+    pub max_points: usize,
+    /// Longest one point may take, s.
+    #[arg(long, default_value_t = 60.0)]
+    pub point_deadline_s: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SweepFormat {
+    /// One row per point, in input order (see `wire::table`).
+    Csv,
+    /// One JSON result per line, in input order.
+    Ndjson,
+    /// One JSON document (the answer of `POST /v1/sweep` without streaming).
+    Json,
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
@@ -118,6 +154,11 @@ pub enum CliError {
         path: String,
         source: std::io::Error,
     },
+    #[error("cannot write {path}: {source}")]
+    Write {
+        path: String,
+        source: std::io::Error,
+    },
 }
 
 impl CliError {
@@ -153,6 +194,7 @@ fn to_json<T: serde::Serialize>(value: &T) -> String {
 pub fn run(command: Command) -> Result<String, CliError> {
     match command {
         Command::Serve(_) | Command::Healthcheck { .. } => Ok(String::new()),
+        Command::Sweep(args) => sweep(&args).map(|()| String::new()),
         Command::Atmosphere { altitude_m } => Ok(to_json(&atmosphere(altitude_m, "altitude_m")?)),
         Command::Example { which } => match which {
             ExampleKind::Analyze => Ok(to_json(&reference::analysis_request())),
@@ -238,4 +280,142 @@ fn vlm(args: VlmArgs) -> Result<String, CliError> {
     };
     let problem = request.to_problem(&limits)?;
     Ok(to_json(&analyze(&problem, &request)?))
+}
+
+/// Writes rows in input order as the points finish (out of order).
+struct OrderedWriter {
+    out: Box<dyn std::io::Write + Send>,
+    format: SweepFormat,
+    columns: table::Columns,
+    next: usize,
+    pending: std::collections::BTreeMap<usize, SweepResultDto>,
+    all: Vec<SweepResultDto>,
+    error: Option<std::io::Error>,
+}
+
+impl OrderedWriter {
+    fn push(&mut self, r: SweepResultDto) {
+        self.pending.insert(r.index, r);
+        while let Some(r) = self.pending.remove(&self.next) {
+            self.next += 1;
+            let written = match self.format {
+                SweepFormat::Csv => {
+                    let mut w = csv::WriterBuilder::new()
+                        .has_headers(false)
+                        .from_writer(Vec::new());
+                    let _ = w.write_record(self.columns.row(&r));
+                    let bytes = w.into_inner().unwrap_or_default();
+                    self.out.write_all(&bytes)
+                }
+                SweepFormat::Ndjson => {
+                    let line = serde_json::to_string(&r).unwrap_or_default();
+                    writeln!(self.out, "{line}")
+                }
+                SweepFormat::Json => {
+                    self.all.push(r);
+                    Ok(())
+                }
+            };
+            if let Err(e) = written
+                && self.error.is_none()
+            {
+                self.error = Some(e);
+            }
+        }
+    }
+}
+
+/// `sailtrim sweep`: runs on this machine's cores with a progress bar on a terminal.
+fn sweep(args: &SweepArgs) -> Result<(), CliError> {
+    use std::io::Write;
+    let request: SweepRequest = from_json(&read_text(&args.file)?)?;
+    let plan = request.plan(args.max_points)?;
+    if !(args.point_deadline_s.is_finite() && args.point_deadline_s > 0.0) {
+        return Err(InputError::field("--point-deadline-s", "must be a positive number").into());
+    }
+    let n = plan.points.len();
+    let threads = args
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
+    let path = args
+        .output
+        .as_ref()
+        .map_or("standard output".to_string(), |p| p.display().to_string());
+    let write_error = |source| CliError::Write {
+        path: path.clone(),
+        source,
+    };
+    let mut out: Box<dyn Write + Send> = match &args.output {
+        Some(p) => Box::new(std::io::BufWriter::new(
+            std::fs::File::create(p).map_err(write_error)?,
+        )),
+        None => Box::new(std::io::BufWriter::new(std::io::stdout())),
+    };
+    let columns = table::Columns::of(&plan);
+    if args.format == SweepFormat::Csv {
+        let mut w = csv::Writer::from_writer(Vec::new());
+        let _ = w.write_record(columns.header());
+        out.write_all(&w.into_inner().unwrap_or_default())
+            .map_err(write_error)?;
+    }
+    // Hidden by indicatif when standard error is not a terminal.
+    let bar = indicatif::ProgressBar::new(n as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} {bar:40} {pos}/{len} points  {per_sec}  eta {eta}  {msg}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let writer = std::sync::Mutex::new(OrderedWriter {
+        out,
+        format: args.format,
+        columns,
+        next: 0,
+        pending: Default::default(),
+        all: Vec::new(),
+        error: None,
+    });
+    let failed = std::sync::atomic::AtomicUsize::new(0);
+    let started = std::time::Instant::now();
+    let settings = SweepSettings {
+        limits: AnalysisLimits::default(),
+        point_deadline_s: args.point_deadline_s,
+        deadline: None,
+    };
+    crate::sweep::run_collect_with(plan, settings, threads, &|r: SweepResultDto| {
+        if r.error.is_some() {
+            let f = failed.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            bar.set_message(format!("{f} failed"));
+        }
+        bar.inc(1);
+        if let Ok(mut w) = writer.lock() {
+            w.push(r);
+        }
+    });
+    bar.finish_and_clear();
+    let elapsed = started.elapsed().as_secs_f64();
+    let mut w = writer.into_inner().unwrap_or_else(|e| e.into_inner());
+    let failed = failed.into_inner();
+    if args.format == SweepFormat::Json {
+        let doc = SweepResponse {
+            points: n,
+            succeeded: n - failed,
+            failed,
+            elapsed_s: elapsed,
+            results: std::mem::take(&mut w.all),
+        };
+        let text = to_json(&doc);
+        writeln!(w.out, "{text}").map_err(write_error)?;
+    }
+    if let Some(e) = w.error.take() {
+        return Err(write_error(e));
+    }
+    w.out.flush().map_err(write_error)?;
+    eprintln!(
+        "{} of {n} points solved, {failed} failed, in {elapsed:.2} s ({:.1} points/s on {threads} threads)",
+        n - failed,
+        n as f64 / elapsed.max(1e-9)
+    );
+    Ok(())
 }

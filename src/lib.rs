@@ -5,6 +5,8 @@
 
 pub mod api;
 pub mod cli;
+pub mod plot;
 pub mod reference;
 pub mod serve;
+pub mod sweep;
 pub mod wire;

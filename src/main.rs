@@ -26,6 +26,7 @@ fn main() {
         }
         Some(command) => match run(command) {
             // A closed pipe (`| head`) is not an error worth a panic.
+            Ok(out) if out.is_empty() => {}
             Ok(out) => {
                 let _ = writeln!(std::io::stdout(), "{out}");
             }

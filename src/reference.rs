@@ -135,10 +135,33 @@ pub fn analysis_request() -> AnalysisRequest {
         },
         control: ControlDto {
             mode: ControlModeDto::Cl,
-            value: 0.8,
+            value: Some(0.8),
+            variable: None,
         },
         aero_model: None,
         constants: None,
         solver: None,
+    }
+}
+
+/// The reference design swept over its lift coefficient for two sail
+/// masses: the example of `POST /v1/sweep`.
+pub fn sweep_request() -> crate::wire::sweep::SweepRequest {
+    use serde_json::json;
+    crate::wire::sweep::SweepRequest {
+        base: serde_json::to_value(analysis_request()).unwrap_or_default(),
+        candidates: Vec::new(),
+        grid: vec![
+            crate::wire::sweep::GridAxisDto {
+                pointer: "/sail/mass_kg".into(),
+                values: vec![json!(10.0), json!(50.0)],
+            },
+            crate::wire::sweep::GridAxisDto {
+                pointer: "/control/value".into(),
+                values: vec![json!(0.2), json!(0.4), json!(0.6), json!(0.8), json!(1.0)],
+            },
+        ],
+        output: crate::wire::sweep::SweepOutput::Summary,
+        estimate: false,
     }
 }

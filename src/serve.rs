@@ -43,6 +43,12 @@ pub struct ServeArgs {
     /// plenty, and leaves the cores to the solvers when a flood must be refused.
     #[arg(long, env = "SAILTRIM_IO_THREADS", default_value_t = 1)]
     pub io_threads: usize,
+    /// Most points in one sweep.
+    #[arg(long, env = "SAILTRIM_MAX_SWEEP_POINTS", default_value_t = 10_000)]
+    pub max_sweep_points: usize,
+    /// Longest a whole sweep may run, seconds; points not started by then are reported as past the deadline.
+    #[arg(long, env = "SAILTRIM_SWEEP_DEADLINE_S", default_value_t = 600.0)]
+    pub sweep_deadline_s: f64,
 }
 
 impl Default for ServeArgs {
@@ -61,6 +67,8 @@ impl Default for ServeArgs {
             max_wind_rows: env_or("SAILTRIM_MAX_WIND_ROWS", 1000),
             cors_origins: std::env::var("SAILTRIM_CORS_ORIGINS").unwrap_or_else(|_| "*".into()),
             io_threads: env_or("SAILTRIM_IO_THREADS", 1),
+            max_sweep_points: env_or("SAILTRIM_MAX_SWEEP_POINTS", 10_000),
+            sweep_deadline_s: env_or("SAILTRIM_SWEEP_DEADLINE_S", 600.0),
         }
     }
 }
@@ -95,6 +103,12 @@ impl ServeArgs {
                 self.deadline_s
             )));
         }
+        if !(self.sweep_deadline_s.is_finite() && self.sweep_deadline_s > 0.0) {
+            return Err(ServeError::Setting(format!(
+                "sweep_deadline_s = {} (must be positive)",
+                self.sweep_deadline_s
+            )));
+        }
         let workers = self.workers.unwrap_or(defaults.workers);
         if workers == 0 {
             return Err(ServeError::Setting("workers = 0".into()));
@@ -113,6 +127,8 @@ impl ServeArgs {
             max_panels: self.max_panels,
             max_wind_rows: self.max_wind_rows,
             cors_origins: origins,
+            max_sweep_points: self.max_sweep_points,
+            sweep_deadline_s: self.sweep_deadline_s,
         })
     }
 }

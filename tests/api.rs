@@ -585,3 +585,203 @@ async fn a_tether_with_mass_and_drag_is_reported_with_the_guidance_it_costs() {
     let (_, _, b) = call(config(), post("/v1/analyze", &reference().to_string())).await;
     assert!(json_of(&b).get("tether").is_none());
 }
+
+// ---------- sweeps ----------
+
+/// A sweep that factors a new lattice at every point (the wing's span
+/// changes), so that each point costs a full analysis.
+fn geometry_sweep(points: usize) -> Value {
+    let spans: Vec<f64> = (0..points).map(|i| 7.0 + 0.01 * i as f64).collect();
+    json!({
+        "base": reference(),
+        "grid": [{"pointer": "/sail/geometry/parametric/wing/span_m", "values": spans}],
+        "output": "summary"
+    })
+}
+
+#[tokio::test]
+async fn a_sweep_answers_every_point_in_input_order() {
+    let body = json!({
+        "base": reference(),
+        "grid": [
+            {"pointer": "/sail/mass_kg", "values": [10.0, 50.0]},
+            {"pointer": "/control/value", "values": [0.4, 0.8, 1.4]}
+        ],
+        "output": "summary"
+    });
+    let (s, _, b) = call(config(), post("/v1/sweep", &body.to_string())).await;
+    assert_eq!(s, StatusCode::OK, "{}", String::from_utf8_lossy(&b));
+    let v = json_of(&b);
+    assert_eq!(v["points"], 6);
+    assert_eq!(v["failed"], 2, "CL 1.4 is beyond CL_max for both masses");
+    let results = v["results"].as_array().unwrap();
+    for (i, r) in results.iter().enumerate() {
+        assert_eq!(r["index"], i);
+    }
+    assert_eq!(results[1]["coordinates"]["/sail/mass_kg"], 10.0);
+    assert_eq!(results[4]["coordinates"]["/control/value"], 0.8);
+    assert!(
+        results[4]["summary"]["cross_wind_drift_mps"]
+            .as_f64()
+            .unwrap()
+            > 2.0
+    );
+    assert_eq!(results[5]["error"]["type"], "/problems/invalid-request");
+    assert_eq!(
+        results[5]["error"]["errors"][0]["pointer"],
+        "/control/value"
+    );
+}
+
+#[tokio::test]
+async fn an_invalid_sweep_is_422_with_the_pointer() {
+    let body = json!({"base": reference(), "grid": [{"pointer": "/nope", "values": [1]}]});
+    let (s, h, b) = call(config(), post("/v1/sweep", &body.to_string())).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(h[header::CONTENT_TYPE], "application/problem+json");
+    assert_eq!(json_of(&b)["errors"][0]["pointer"], "/grid/0/pointer");
+    let small = Config {
+        max_sweep_points: 3,
+        ..config()
+    };
+    let (s, _, b) = call(small, post("/v1/sweep", &geometry_sweep(4).to_string())).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY);
+    assert!(
+        json_of(&b)["errors"][0]["message"]
+            .as_str()
+            .unwrap()
+            .contains("1–3 points")
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_streamed_sweep_sends_each_point_as_it_finishes() {
+    let server = start(config()).await;
+    let started = std::time::Instant::now();
+    let mut r = reqwest::Client::new()
+        .post(format!("{}/v1/sweep", server.base))
+        .header("accept", "application/x-ndjson")
+        .header("accept-encoding", "gzip")
+        .json(&geometry_sweep(24))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    assert_eq!(r.headers()["content-type"], "application/x-ndjson");
+    assert!(
+        r.headers().get("content-encoding").is_none(),
+        "a stream is not gzipped"
+    );
+    let mut text = String::new();
+    let mut first = None;
+    while let Some(chunk) = r.chunk().await.unwrap() {
+        first.get_or_insert(started.elapsed());
+        text.push_str(std::str::from_utf8(&chunk).unwrap());
+    }
+    let total = started.elapsed();
+    let first = first.unwrap();
+    assert!(
+        first < total / 2,
+        "the first line came after {first:?} of {total:?}"
+    );
+    let mut seen: Vec<u64> = text
+        .lines()
+        .map(|l| {
+            let v: Value = serde_json::from_str(l).expect("one JSON object per line");
+            assert!(v["summary"]["CL"].as_f64().is_some(), "{l}");
+            v["index"].as_u64().unwrap()
+        })
+        .collect();
+    seen.sort_unstable();
+    assert_eq!(seen, (0..24).collect::<Vec<u64>>());
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn single_analyses_are_served_between_the_points_of_a_sweep() {
+    let server = start(Config {
+        workers: 1,
+        queue: 2,
+        ..Config::default()
+    })
+    .await;
+    let client = reqwest::Client::new();
+    let sweep = tokio::spawn({
+        let (client, url) = (client.clone(), format!("{}/v1/sweep", server.base));
+        async move {
+            client
+                .post(url)
+                .json(&geometry_sweep(60))
+                .send()
+                .await
+                .unwrap()
+                .json::<Value>()
+                .await
+                .unwrap()
+        }
+    });
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    let r = client
+        .post(format!("{}/v1/analyze", server.base))
+        .json(&reference())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    assert!(
+        !sweep.is_finished(),
+        "the analysis did not wait for the sweep"
+    );
+    let done = sweep.await.unwrap();
+    assert_eq!(done["succeeded"], 60);
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_client_that_leaves_cancels_its_sweep() {
+    let server = start(Config {
+        workers: 1,
+        queue: 0,
+        ..Config::default()
+    })
+    .await;
+    let client = reqwest::Client::new();
+    let mut r = client
+        .post(format!("{}/v1/sweep", server.base))
+        .header("accept", "application/x-ndjson")
+        .json(&geometry_sweep(2000))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    let _ = r.chunk().await.unwrap();
+    // While the sweep holds the only slot, analyses are refused.
+    let busy = client
+        .post(format!("{}/v1/analyze", server.base))
+        .json(&reference())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(busy.status(), 503);
+    drop(r);
+    // Once the server notices, the slot frees within a point or two.
+    let deadline = std::time::Instant::now() + Duration::from_secs(10);
+    loop {
+        let s = client
+            .post(format!("{}/v1/analyze", server.base))
+            .json(&reference())
+            .send()
+            .await
+            .unwrap()
+            .status();
+        if s == 200 {
+            break;
+        }
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the sweep kept running"
+        );
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    server.stop().await;
+}

@@ -7,6 +7,7 @@ pub mod openapi;
 pub mod pool;
 pub mod problem;
 pub mod routes;
+pub mod sweep;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -16,7 +17,8 @@ use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderName, HeaderValue, Method, Request, header};
 use axum::routing::{get, post};
 use tower_http::catch_panic::CatchPanicLayer;
-use tower_http::compression::CompressionLayer;
+use tower_http::compression::predicate::{NotForContentType, Predicate};
+use tower_http::compression::{CompressionLayer, DefaultPredicate};
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::request_id::{
     MakeRequestId, PropagateRequestIdLayer, RequestId, SetRequestIdLayer,
@@ -40,6 +42,8 @@ pub struct Config {
     pub max_wind_rows: usize,
     /// Allowed CORS origins; empty: any origin (no credentials).
     pub cors_origins: Vec<String>,
+    pub max_sweep_points: usize,
+    pub sweep_deadline_s: f64,
 }
 
 impl Default for Config {
@@ -53,6 +57,8 @@ impl Default for Config {
             max_panels: 4000,
             max_wind_rows: 1000,
             cors_origins: Vec::new(),
+            max_sweep_points: 10_000,
+            sweep_deadline_s: 600.0,
         }
     }
 }
@@ -146,6 +152,7 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/analyze", post(routes::analyze))
         .route("/v1/aero", post(routes::aero))
         .route("/v1/estimate", post(routes::estimate))
+        .route("/v1/sweep", post(sweep::sweep))
         .route_layer(axum::middleware::from_fn_with_state(
             state.clone(),
             admission,
@@ -170,7 +177,12 @@ pub fn app(state: AppState) -> Router {
         });
     api.layer(axum::middleware::from_fn(metrics::track))
         .layer(DefaultBodyLimit::max(body_limit))
-        .layer(CompressionLayer::new().gzip(true))
+        // Streamed sweeps are not compressed: gzip would hold lines back.
+        .layer(
+            CompressionLayer::new().gzip(true).compress_when(
+                DefaultPredicate::new().and(NotForContentType::const_new(sweep::NDJSON)),
+            ),
+        )
         .layer(CatchPanicLayer::custom(|_: Box<dyn std::any::Any + Send>| {
             tracing::error!("a handler panicked");
             axum::response::IntoResponse::into_response(Problem::internal())

@@ -107,6 +107,90 @@ impl SolverPool {
     }
 }
 
+impl SolverPool {
+    /// Admits up to `slots` units of one batch job at once — at least one,
+    /// else [`PoolError::Overloaded`] — and returns how many. Each unit calls
+    /// `step` on a worker with its own state from `init`, and queues itself
+    /// again after every call, so that other jobs interleave with a long
+    /// batch in arrival order; a unit ends when `step` returns `false`.
+    pub fn run_batch<S, I, F>(
+        &self,
+        slots: usize,
+        init: I,
+        step: Arc<F>,
+    ) -> Result<usize, PoolError>
+    where
+        S: Send + 'static,
+        I: Fn() -> S,
+        F: Fn(&mut S) -> bool + Send + Sync + 'static,
+    {
+        let mut admitted = 0;
+        while admitted < slots.max(1) {
+            if self.admitted.fetch_add(1, Ordering::SeqCst) >= self.capacity {
+                self.admitted.fetch_sub(1, Ordering::SeqCst);
+                break;
+            }
+            admitted += 1;
+        }
+        if admitted == 0 {
+            return Err(PoolError::Overloaded);
+        }
+        for _ in 0..admitted {
+            let unit = BatchUnit {
+                sender: self.sender.clone(),
+                admitted: Arc::clone(&self.admitted),
+                state: init(),
+                step: Arc::clone(&step),
+                span: tracing::Span::current(),
+            };
+            unit.enqueue();
+        }
+        Ok(admitted)
+    }
+}
+
+/// One admitted unit of a batch: runs a step, then queues itself again.
+struct BatchUnit<S, F> {
+    sender: SyncSender<Job>,
+    admitted: Arc<AtomicUsize>,
+    state: S,
+    step: Arc<F>,
+    span: tracing::Span,
+}
+
+impl<S, F> BatchUnit<S, F>
+where
+    S: Send + 'static,
+    F: Fn(&mut S) -> bool + Send + Sync + 'static,
+{
+    /// Puts the unit's next step on the queue. An admitted unit always has
+    /// room (admissions never exceed the channel's capacity); if the pool is
+    /// shut down the unit is dropped and its admission returned.
+    fn enqueue(self) {
+        let sender = self.sender.clone();
+        let admitted = Arc::clone(&self.admitted);
+        let job: Job = Box::new(move || {
+            let mut unit = self;
+            let go_on = {
+                let _entered = unit.span.clone().entered();
+                catch_unwind(AssertUnwindSafe(|| (unit.step)(&mut unit.state))).unwrap_or(false)
+            };
+            if go_on {
+                unit.enqueue();
+            } else {
+                unit.release();
+            }
+        });
+        if sender.try_send(job).is_err() {
+            admitted.fetch_sub(1, Ordering::SeqCst);
+        }
+    }
+
+    fn release(self) {
+        self.admitted.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
 fn worker(receiver: &Mutex<Receiver<Job>>, running: &AtomicUsize) {
     loop {
         let job = match receiver.lock() {

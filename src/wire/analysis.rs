@@ -11,16 +11,18 @@
 //! tip, z the wing normal.
 
 use std::collections::BTreeMap;
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use sailtrim_physics::Vec3;
 use sailtrim_physics::atmosphere::GravityModel;
+use sailtrim_physics::equilibrium::optimum::{ControlVariable, maximize_cross_wind_drift};
 use sailtrim_physics::equilibrium::stability::{Stability, analyze as stability_of};
 use sailtrim_physics::equilibrium::{
     BalloonMass, BalloonSpec, ControlMode, DerivativeModel, Equilibrium, EquilibriumError,
-    LatticeAero, Problem, SailAero, SailBody, SolverOptions,
+    LatticeAero, Problem, SailAero, SailBody, SolverOptions, State,
 };
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::vlm::VlmSystem;
@@ -172,13 +174,50 @@ pub enum ControlModeDto {
     Cl,
     /// `value` is the elevator deflection, degrees.
     Elevator,
+    /// No `value`: the setting of `variable` that maximizes the cross-wind
+    /// drift (to the right of the wind) within CL_max, section cl_max, the
+    /// elevator limit and a taut tether; the answer's `optimum` says which binds.
+    MaxCrossWindDrift,
+}
+
+/// The control that `max_cross_wind_drift` searches over.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ControlVariableDto {
+    #[default]
+    Cl,
+    Alpha,
+    Elevator,
+}
+
+impl ControlVariableDto {
+    fn physics(self) -> ControlVariable {
+        match self {
+            ControlVariableDto::Cl => ControlVariable::LiftCoefficient,
+            ControlVariableDto::Alpha => ControlVariable::Alpha,
+            ControlVariableDto::Elevator => ControlVariable::Elevator,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            ControlVariableDto::Cl => "cl",
+            ControlVariableDto::Alpha => "alpha",
+            ControlVariableDto::Elevator => "elevator",
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ControlDto {
     pub mode: ControlModeDto,
-    pub value: f64,
+    /// The setting (modes `alpha`, `cl`, `elevator`; absent for `max_cross_wind_drift`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub value: Option<f64>,
+    /// Mode `max_cross_wind_drift`: the control to search over (default `cl`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub variable: Option<ControlVariableDto>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, utoipa::ToSchema)]
@@ -303,6 +342,8 @@ pub struct AnalysisProblem {
     pub options: SolverOptions,
     /// Solve again with a massless tether and report the guidance lost.
     pub compare_massless: bool,
+    /// Control mode `max_cross_wind_drift`: the control to search over.
+    pub optimize: Option<ControlVariableDto>,
 }
 
 fn field(pointer: impl Into<String>, message: impl Into<String>) -> FieldError {
@@ -324,6 +365,16 @@ fn positive(errors: &mut Vec<FieldError>, pointer: &str, v: f64) {
 impl AnalysisRequest {
     /// Validates and converts into a problem (meshing and factoring the lattice).
     pub fn to_problem(&self, limits: &AnalysisLimits) -> Result<AnalysisProblem, InputError> {
+        self.to_problem_with(limits, &BuildEach)
+    }
+
+    /// As [`Self::to_problem`], taking the factored lattice from `systems`
+    /// (a sweep shares one factorization between points of one geometry).
+    pub fn to_problem_with(
+        &self,
+        limits: &AnalysisLimits,
+        systems: &dyn SystemSource,
+    ) -> Result<AnalysisProblem, InputError> {
         let mut errors = Vec::new();
         let s = &self.sail;
         positive(&mut errors, "/sail/mass_kg", s.mass_kg);
@@ -451,9 +502,33 @@ impl AnalysisRequest {
                 }
             }
         }
-        if !self.control.value.is_finite() {
-            errors.push(field("/control/value", "must be a finite number"));
-        }
+        let value = match (self.control.mode, self.control.value, self.control.variable) {
+            (ControlModeDto::MaxCrossWindDrift, None, _) => 0.0,
+            (ControlModeDto::MaxCrossWindDrift, Some(_), _) => {
+                errors.push(field(
+                    "/control/value",
+                    "max_cross_wind_drift finds the setting itself: give `variable`, not `value`",
+                ));
+                0.0
+            }
+            (_, _, Some(_)) => {
+                errors.push(field(
+                    "/control/variable",
+                    "only the max_cross_wind_drift mode takes a `variable`",
+                ));
+                0.0
+            }
+            (_, None, None) => {
+                errors.push(field("/control/value", "the mode's setting is required"));
+                0.0
+            }
+            (_, Some(v), None) => {
+                if !v.is_finite() {
+                    errors.push(field("/control/value", "must be a finite number"));
+                }
+                v
+            }
+        };
         let model = self.aero_model.clone().unwrap_or_default();
         let cm = Vec3::from_array(s.center_of_mass_m);
         let tp = Vec3::from_array(s.tether_point_m);
@@ -473,15 +548,8 @@ impl AnalysisRequest {
                         "the `vlm` aerodynamic model needs the sail's geometry",
                     )
                 })?;
-                let (lattice, avl_mach) =
-                    geometry.to_lattice("/sail/geometry", &limits.geometry)?;
-                let mach = model.mach.or(avl_mach).unwrap_or(0.0);
-                if !(0.0..0.9).contains(&mach) {
-                    return Err(InputError::field(
-                        "/aero_model/mach",
-                        format!("must be within [0, 0.9), got {mach}"),
-                    ));
-                }
+                let system = systems.system(geometry, model.mach, &limits.geometry)?;
+                let lattice = system.lattice();
                 let mut fixed = vec![0.0; lattice.controls.len()];
                 let mut errors = Vec::new();
                 for (name, deg) in &s.controls_deg {
@@ -514,10 +582,8 @@ impl AnalysisRequest {
                 if !errors.is_empty() {
                     return Err(InputError::Invalid(errors));
                 }
-                let system = VlmSystem::new(lattice, mach)
-                    .map_err(|e| InputError::field("/sail/geometry", e.to_string()))?;
                 SailAero::Lattice(Box::new(LatticeAero {
-                    system: std::sync::Arc::new(system),
+                    system,
                     elevator,
                     fixed_controls_rad: fixed,
                     center_of_mass_m: cm,
@@ -616,10 +682,14 @@ impl AnalysisRequest {
                 return Err(InputError::Invalid(errors));
             }
         }
+        let optimize = (self.control.mode == ControlModeDto::MaxCrossWindDrift)
+            .then(|| self.control.variable.unwrap_or_default());
         let control = match self.control.mode {
-            ControlModeDto::Alpha => ControlMode::Alpha(self.control.value.to_radians()),
-            ControlModeDto::Cl => ControlMode::LiftCoefficient(self.control.value),
-            ControlModeDto::Elevator => ControlMode::Elevator(self.control.value.to_radians()),
+            ControlModeDto::Alpha => ControlMode::Alpha(value.to_radians()),
+            ControlModeDto::Cl => ControlMode::LiftCoefficient(value),
+            ControlModeDto::Elevator => ControlMode::Elevator(value.to_radians()),
+            // A placeholder inside the limits: the search replaces it.
+            ControlModeDto::MaxCrossWindDrift => ControlMode::Elevator(0.0),
         };
         let mut options = SolverOptions::default();
         if let Some(sv) = &self.solver {
@@ -684,8 +754,55 @@ impl AnalysisRequest {
             problem,
             options,
             compare_massless: self.tether.compare_massless,
+            optimize,
         })
     }
+}
+
+/// Where [`AnalysisRequest::to_problem_with`] gets the factored lattice of a
+/// geometry at a Mach number (the request's `aero_model.mach`, else the AVL
+/// file's, else 0).
+pub trait SystemSource {
+    fn system(
+        &self,
+        geometry: &GeometryDto,
+        mach: Option<f64>,
+        limits: &GeometryLimits,
+    ) -> Result<Arc<VlmSystem>, InputError>;
+}
+
+/// Meshes and factors every time.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct BuildEach;
+
+impl SystemSource for BuildEach {
+    fn system(
+        &self,
+        geometry: &GeometryDto,
+        mach: Option<f64>,
+        limits: &GeometryLimits,
+    ) -> Result<Arc<VlmSystem>, InputError> {
+        build_system(geometry, mach, limits)
+    }
+}
+
+/// Meshes the geometry and factors its influence matrix.
+pub fn build_system(
+    geometry: &GeometryDto,
+    mach: Option<f64>,
+    limits: &GeometryLimits,
+) -> Result<Arc<VlmSystem>, InputError> {
+    let (lattice, avl_mach) = geometry.to_lattice("/sail/geometry", limits)?;
+    let mach = mach.or(avl_mach).unwrap_or(0.0);
+    if !(0.0..0.9).contains(&mach) {
+        return Err(InputError::field(
+            "/aero_model/mach",
+            format!("must be within [0, 0.9), got {mach}"),
+        ));
+    }
+    VlmSystem::new(lattice, mach)
+        .map(Arc::new)
+        .map_err(|e| InputError::field("/sail/geometry", e.to_string()))
 }
 
 /// Maps a validation failure of the physics to the wire's pointer.
@@ -803,6 +920,8 @@ pub struct AeroDto {
     pub span_efficiency: Option<f64>,
     /// Largest section cl (VLM) or CL (derivative model).
     pub max_section_cl: f64,
+    /// The area the coefficients refer to, m².
+    pub reference_area_m2: f64,
 }
 
 /// One point of the tether's shape.
@@ -873,6 +992,23 @@ pub struct AnalysisResponse {
     pub solver: SolverReportDto,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tether: Option<TetherReportDto>,
+    /// Control mode `max_cross_wind_drift`: the setting found and what limits it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimum: Option<OptimumDto>,
+}
+
+/// The control setting that maximizes the cross-wind drift.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+pub struct OptimumDto {
+    /// The control searched: `cl`, `alpha` or `elevator`.
+    pub variable: String,
+    /// The best setting: CL, or degrees for `alpha` and `elevator`.
+    pub value: f64,
+    /// What stops the drift growing: `none` (an interior maximum), `cl_max`,
+    /// `section_cl_max`, `elevator_limit`, `taut_tether` or `control_range`.
+    pub binding_constraint: String,
+    /// Equilibrium solves the search spent.
+    pub solves: usize,
 }
 
 /// Why an analysis produced no answer.
@@ -965,7 +1101,46 @@ const EQUATIONS: [&str; 11] = [
 
 /// Solves and builds the response.
 pub fn analyze(p: &AnalysisProblem) -> Result<AnalysisResponse, AnalysisError> {
-    let eq = p.problem.solve(&p.options).map_err(no_equilibrium)?;
+    analyze_from(p, None).map(|(r, _)| r)
+}
+
+/// As [`analyze`], starting the solver from a neighbouring state (the
+/// previous point of a sweep) when given; also returns the state reached.
+pub fn analyze_from(
+    p: &AnalysisProblem,
+    previous: Option<&State>,
+) -> Result<(AnalysisResponse, State), AnalysisError> {
+    if let Some(variable) = p.optimize {
+        let best = maximize_cross_wind_drift(&p.problem, variable.physics(), &p.options)
+            .map_err(no_equilibrium)?;
+        let mut fixed = p.clone();
+        fixed.problem.control = best.control;
+        fixed.optimize = None;
+        let (mut r, state) = finish(&fixed, best.equilibrium)?;
+        r.optimum = Some(OptimumDto {
+            variable: variable.name().into(),
+            value: match best.control {
+                ControlMode::LiftCoefficient(c) => c,
+                ControlMode::Alpha(a) | ControlMode::Elevator(a) => a.to_degrees(),
+            },
+            binding_constraint: best.binding.as_str().into(),
+            solves: best.solves,
+        });
+        return Ok((r, state));
+    }
+    let eq = match previous {
+        Some(s) => p.problem.solve_from(&p.options, s),
+        None => p.problem.solve(&p.options),
+    }
+    .map_err(no_equilibrium)?;
+    finish(p, eq)
+}
+
+/// Stability, the response and the massless-tether comparison of a solved problem.
+fn finish(
+    p: &AnalysisProblem,
+    eq: Equilibrium,
+) -> Result<(AnalysisResponse, State), AnalysisError> {
     let stability = stability_of(&p.problem, &eq).map_err(no_equilibrium)?;
     let mut r = response(&p.problem, &eq, &stability);
     if let Some(report) = r.tether.as_mut()
@@ -978,7 +1153,7 @@ pub fn analyze(p: &AnalysisProblem) -> Result<AnalysisResponse, AnalysisError> {
         report.guidance_lost_n =
             Some(straight_response.guidance.cross_wind_force_n - r.guidance.cross_wind_force_n);
     }
-    Ok(r)
+    Ok((r, eq.state))
 }
 
 /// The tether report of a line with mass or drag, from a march that keeps its points.
@@ -1151,6 +1326,7 @@ fn response(problem: &Problem, eq: &Equilibrium, st: &Stability) -> AnalysisResp
             derivatives,
             span_efficiency,
             max_section_cl: s.loads.max_section_cl,
+            reference_area_m2: problem.aero.reference().0,
         },
         flags: FlagsDto {
             stall: eq.flags.stall,
@@ -1168,6 +1344,7 @@ fn response(problem: &Problem, eq: &Equilibrium, st: &Stability) -> AnalysisResp
             evaluations: eq.solver.evaluations,
         },
         tether,
+        optimum: None,
     }
 }
 

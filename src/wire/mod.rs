@@ -9,12 +9,14 @@ pub mod analysis;
 pub mod atmosphere;
 pub mod estimate;
 pub mod geometry;
+pub mod sweep;
+pub mod table;
 pub mod vlm;
 
 use serde::de::DeserializeOwned;
 
 /// One problem with one field of a request.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, utoipa::ToSchema)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize, utoipa::ToSchema)]
 pub struct FieldError {
     /// JSON pointer to the offending field ("" for the whole document).
     pub pointer: String,
@@ -82,6 +84,13 @@ pub fn from_json<T: DeserializeOwned>(text: &str) -> Result<T, InputError> {
     };
     de.end().map_err(|e| InputError::Malformed(e.to_string()))?;
     Ok(value)
+}
+
+/// As [`from_json`], from an already parsed value (a sweep's point).
+pub fn from_value<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, InputError> {
+    serde_path_to_error::deserialize(value).map_err(|e| {
+        InputError::field(to_pointer(e.path()), strip_position(&e.inner().to_string()))
+    })
 }
 
 fn to_pointer(path: &serde_path_to_error::Path) -> String {

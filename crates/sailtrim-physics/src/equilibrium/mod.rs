@@ -12,6 +12,7 @@
 
 mod aero;
 mod newton;
+pub mod optimum;
 pub mod stability;
 mod state;
 
