@@ -69,6 +69,15 @@ pub enum Command {
     },
     /// A parametric sweep (the body of `POST /v1/sweep`), written as CSV, NDJSON or JSON.
     Sweep(SweepArgs),
+    /// Regenerates the design studies: each `*.json` study of DIR gets its CSV and SVG plots.
+    Studies {
+        /// Directory of study files.
+        #[arg(default_value = "docs/studies")]
+        dir: PathBuf,
+        /// Solver threads (default: one per core).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
 }
 
 #[derive(Debug, Args)]
@@ -154,6 +163,8 @@ pub enum CliError {
         path: String,
         source: std::io::Error,
     },
+    #[error("study: {0}")]
+    Study(String),
     #[error("cannot write {path}: {source}")]
     Write {
         path: String,
@@ -195,6 +206,27 @@ pub fn run(command: Command) -> Result<String, CliError> {
     match command {
         Command::Serve(_) | Command::Healthcheck { .. } => Ok(String::new()),
         Command::Sweep(args) => sweep(&args).map(|()| String::new()),
+        Command::Studies { dir, threads } => {
+            let written = crate::study::regenerate(&dir, threads.unwrap_or_else(cores))
+                .map_err(|e| CliError::Study(e.to_string()))?;
+            Ok(written
+                .iter()
+                .map(|w| {
+                    format!(
+                        "{}: {} points, {} failed -> {}",
+                        w.study.display(),
+                        w.points,
+                        w.failed,
+                        w.files
+                            .iter()
+                            .map(|f| f.display().to_string())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("\n"))
+        }
         Command::Atmosphere { altitude_m } => Ok(to_json(&atmosphere(altitude_m, "altitude_m")?)),
         Command::Example { which } => match which {
             ExampleKind::Analyze => Ok(to_json(&reference::analysis_request())),
@@ -334,10 +366,7 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         return Err(InputError::field("--point-deadline-s", "must be a positive number").into());
     }
     let n = plan.points.len();
-    let threads = args
-        .threads
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .max(1);
+    let threads = args.threads.unwrap_or_else(cores).max(1);
     let path = args
         .output
         .as_ref()
@@ -418,4 +447,8 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         n as f64 / elapsed.max(1e-9)
     );
     Ok(())
+}
+
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }

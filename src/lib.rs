@@ -8,5 +8,6 @@ pub mod cli;
 pub mod plot;
 pub mod reference;
 pub mod serve;
+pub mod study;
 pub mod sweep;
 pub mod wire;

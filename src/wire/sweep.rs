@@ -363,6 +363,9 @@ pub struct PointSummaryDto {
     pub static_margin: f64,
     pub closed_form_static_margin: f64,
     pub stable: bool,
+    /// Spanwise distances from the tether point to the centres of mass and lift, m.
+    pub mass_arm_m: f64,
+    pub lift_arm_m: f64,
     pub sail_altitude_m: f64,
     pub balloon_altitude_m: f64,
     pub dynamic_pressure_pa: f64,
@@ -394,6 +397,8 @@ impl PointSummaryDto {
             static_margin: r.stability.static_margin,
             closed_form_static_margin: r.stability.closed_form_static_margin,
             stable: r.stability.stable,
+            mass_arm_m: r.stability.mass_arm_m,
+            lift_arm_m: r.stability.lift_arm_m,
             sail_altitude_m: r.state.sail_altitude_m,
             balloon_altitude_m: r.state.balloon_altitude_m,
             dynamic_pressure_pa: r.state.dynamic_pressure_pa,

@@ -121,6 +121,8 @@ fn summary_keys() -> Vec<String> {
         static_margin: 0.0,
         closed_form_static_margin: 0.0,
         stable: false,
+        mass_arm_m: 0.0,
+        lift_arm_m: 0.0,
         sail_altitude_m: 0.0,
         balloon_altitude_m: 0.0,
         dynamic_pressure_pa: 0.0,
