@@ -3,11 +3,18 @@
 //! validation, meshing, factorization, then the equilibrium (Newton,
 //! stability, the response's derivatives) or the VLM's loads and derivatives;
 //! and the full analysis with a tether that has mass and drag.
+//!
+//! Sweeps (issue 5), in-process on one and on two threads: 1000 points along
+//! the lift coefficient (one shared factorization, continuation from each
+//! neighbour) and 100 points along the wing span (a new lattice at every
+//! point, so each costs a full analysis). Points per second are the
+//! sweep's size over the reported time.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 use sailtrim::reference;
+use sailtrim::sweep::{SweepSettings, run_collect};
 use sailtrim::wire::analysis::{AnalysisLimits, analyze};
 use sailtrim::wire::vlm;
 
@@ -48,5 +55,54 @@ fn benches(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(analysis, benches);
+fn sweep_request(pointer: &str, values: Vec<f64>) -> sailtrim::wire::sweep::SweepRequest {
+    sailtrim::wire::sweep::SweepRequest {
+        base: serde_json::to_value(reference::analysis_request()).expect("serialisable"),
+        candidates: Vec::new(),
+        grid: vec![sailtrim::wire::sweep::GridAxisDto {
+            pointer: pointer.into(),
+            values: values.into_iter().map(serde_json::Value::from).collect(),
+        }],
+        output: sailtrim::wire::sweep::SweepOutput::Summary,
+        estimate: false,
+    }
+}
+
+fn sweeps(c: &mut Criterion) {
+    let settings = SweepSettings {
+        limits: AnalysisLimits::default(),
+        point_deadline_s: 60.0,
+        deadline: None,
+    };
+    let along_cl = sweep_request(
+        "/control/value",
+        (0..1000)
+            .map(|i| 0.05 + 0.9 * f64::from(i) / 999.0)
+            .collect(),
+    );
+    let along_span = sweep_request(
+        "/sail/geometry/parametric/wing/span_m",
+        (0..100).map(|i| 7.0 + 0.01 * f64::from(i)).collect(),
+    );
+    let mut group = c.benchmark_group("sweep");
+    group.sample_size(10);
+    for (name, request) in [
+        ("cl_1000_points", &along_cl),
+        ("span_100_points", &along_span),
+    ] {
+        for threads in [1, 2] {
+            group.bench_function(format!("{name}_{threads}_threads"), |b| {
+                b.iter(|| {
+                    let plan = request.plan(10_000).expect("valid sweep");
+                    let results = run_collect(plan, settings, threads, &|_| {});
+                    assert!(results.iter().all(|r| r.error.is_none()));
+                    black_box(results)
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(analysis, benches, sweeps);
 criterion_main!(analysis);

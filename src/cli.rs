@@ -99,6 +99,10 @@ pub struct SweepArgs {
     /// Longest one point may take, s.
     #[arg(long, default_value_t = 60.0)]
     pub point_deadline_s: f64,
+    /// Run only shard I of N (a contiguous block of the points; indices are kept),
+    /// e.g. `--shard $(JOB_COMPLETION_INDEX)/100` in a Kubernetes Indexed Job.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -361,7 +365,19 @@ impl OrderedWriter {
 fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     use std::io::Write;
     let request: SweepRequest = from_json(&read_text(&args.file)?)?;
-    let plan = request.plan(args.max_points)?;
+    let mut plan = request.plan(args.max_points)?;
+    if let Some(spec) = &args.shard {
+        let parsed = spec
+            .split_once('/')
+            .and_then(|(i, n)| Some((i.trim().parse().ok()?, n.trim().parse().ok()?)));
+        let Some((index, count)) = parsed else {
+            return Err(
+                InputError::field("--shard", format!("expected I/N, got \"{spec}\"")).into(),
+            );
+        };
+        plan.shard(index, count)?;
+    }
+    let first = plan.points.first().map_or(0, |p| p.index);
     if !(args.point_deadline_s.is_finite() && args.point_deadline_s > 0.0) {
         return Err(InputError::field("--point-deadline-s", "must be a positive number").into());
     }
@@ -400,7 +416,7 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         out,
         format: args.format,
         columns,
-        next: 0,
+        next: first,
         pending: Default::default(),
         all: Vec::new(),
         error: None,

@@ -458,3 +458,116 @@ fn an_analysis_without_an_equilibrium_exits_with_status_3_and_diagnostics() {
     request["balloon"]["radius_m"] = Value::from(10.0);
     no_equilibrium(&analyze_file(&request, "small"), &["cannot float"]);
 }
+
+fn sweep_file(name: &str, body: &Value) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("sailtrim-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temp dir");
+    let path = dir.join("sweep.json");
+    std::fs::write(&path, body.to_string()).expect("written");
+    path
+}
+
+fn reference_value() -> Value {
+    json(&sailtrim(&["example"], None))
+}
+
+#[test]
+fn sweep_writes_csv_rows_in_input_order_and_a_summary_line() {
+    let body = serde_json::json!({
+        "base": reference_value(),
+        "grid": [{"pointer": "/control/value", "values": [0.3, 0.6, 1.3, 0.9]}]
+    });
+    let path = sweep_file("csv", &body);
+    let out = sailtrim(&["sweep", path.to_str().unwrap()], None);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 5, "{text}");
+    assert!(lines[0].starts_with("index,candidate,/control/value,status,"));
+    for (i, l) in lines[1..].iter().enumerate() {
+        assert!(l.starts_with(&format!("{i},")), "{l}");
+    }
+    assert!(lines[3].contains(",error,") && lines[3].contains("/problems/invalid-request"));
+    // Not a terminal: no progress bar, only the summary line.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("3 of 4 points solved, 1 failed"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn sweep_writes_ndjson_and_json_and_shards() {
+    let body = serde_json::json!({
+        "base": reference_value(),
+        "grid": [
+            {"pointer": "/sail/mass_kg", "values": [20.0, 50.0]},
+            {"pointer": "/control/value", "values": [0.4, 0.8]}
+        ],
+        "output": "summary"
+    });
+    let path = sweep_file("nd", &body);
+    let p = path.to_str().unwrap();
+    let out = sailtrim(&["sweep", p, "--format", "ndjson", "--shard", "1/2"], None);
+    assert!(out.status.success());
+    let lines: Vec<Value> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("JSON lines"))
+        .collect();
+    assert_eq!(
+        lines
+            .iter()
+            .map(|l| l["index"].as_u64().unwrap())
+            .collect::<Vec<_>>(),
+        [2, 3]
+    );
+    assert_eq!(lines[0]["coordinates"]["/sail/mass_kg"], 50.0);
+    let doc = json(&sailtrim(&["sweep", p, "--format", "json"], None));
+    assert_eq!(doc["points"], 4);
+    assert_eq!(doc["succeeded"], 4);
+    fails_with(
+        &sailtrim(&["sweep", p, "--shard", "2/2"], None),
+        &["--shard"],
+    );
+}
+
+#[test]
+fn an_invalid_sweep_names_its_field() {
+    let body = serde_json::json!({"base": reference_value(), "grid": [{"pointer": "/x/y", "values": [1]}]});
+    let path = sweep_file("bad", &body);
+    fails_with(
+        &sailtrim(&["sweep", path.to_str().unwrap()], None),
+        &["/grid/0/pointer"],
+    );
+}
+
+#[test]
+fn the_best_control_setting_reports_what_binds() {
+    let mut r = reference_value();
+    r["control"] = serde_json::json!({"mode": "max_cross_wind_drift", "variable": "alpha"});
+    let v = json(&sailtrim(&["analyze", "-"], Some(&r.to_string())));
+    assert_eq!(v["optimum"]["variable"], "alpha");
+    assert_eq!(v["optimum"]["binding_constraint"], "section_cl_max");
+    assert!((v["aero"]["max_section_cl"].as_f64().unwrap() - 1.2).abs() < 1e-5);
+    assert!(
+        (v["optimum"]["value"].as_f64().unwrap() - v["trim"]["alpha_deg"].as_f64().unwrap()).abs()
+            < 1e-6
+    );
+    // Better than the reference design's CL 0.8.
+    let base = json(&sailtrim(&["analyze"], None));
+    assert!(
+        v["drift"]["cross_wind_mps"].as_f64().unwrap()
+            > base["drift"]["cross_wind_mps"].as_f64().unwrap()
+    );
+    r["control"]["value"] = serde_json::json!(0.5);
+    fails_with(
+        &sailtrim(&["analyze", "-"], Some(&r.to_string())),
+        &["/control/value"],
+    );
+}

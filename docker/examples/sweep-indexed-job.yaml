@@ -12,10 +12,12 @@
 # Kubernetes itself expands $(JOB_COMPLETION_INDEX) in `args`, so no shell is
 # needed (the image is distroless).
 #
-# PLACEHOLDER: the args below use today's `sailtrim analyze FILE` on
-# pre-split request files shard-<i>.json from a ConfigMap (at most 1 MiB in
-# all; use a PersistentVolumeClaim for more, and for the outputs). When the
-# sweep subcommand exists, replace them with its own sharding flags.
+# Each pod runs `sailtrim sweep` on the same sweep file with
+# `--shard $(JOB_COMPLETION_INDEX)/100`: a contiguous block of the points
+# (continuation along the control still works), original indices kept, one
+# NDJSON line per point on standard output. The sweep file comes from a
+# ConfigMap (at most 1 MiB; use a PersistentVolumeClaim for more, and for the
+# outputs).
 #
 #   kubectl apply -f docker/examples/sweep-indexed-job.yaml
 #   kubectl wait --for=condition=complete job/sailtrim-sweep --timeout=2h
@@ -53,7 +55,8 @@ spec:
       containers:
         - name: sweep
           image: sailtrim:0.1.0
-          args: ["analyze", "/sweep/in/shard-$(JOB_COMPLETION_INDEX).json"]
+          args: ["sweep", "/sweep/in/sweep.json", "--format", "ndjson",
+                 "--threads", "1", "--shard", "$(JOB_COMPLETION_INDEX)/100"]
           resources:
             requests:
               cpu: "1"
@@ -73,4 +76,4 @@ spec:
       volumes:
         - name: sweep-input
           configMap:
-            name: sailtrim-sweep-input   # keys shard-0.json ... shard-99.json
+            name: sailtrim-sweep-input   # key sweep.json: the body of POST /v1/sweep

@@ -223,6 +223,21 @@ impl SweepRequest {
 }
 
 impl SweepPlan {
+    /// Keeps shard `index` of `count`: a contiguous block of the points (so
+    /// that continuation along the control still works), indices unchanged.
+    pub fn shard(&mut self, index: usize, count: usize) -> Result<(), InputError> {
+        if count == 0 || index >= count {
+            return Err(InputError::field(
+                "--shard",
+                format!("expected I/N with 0 ≤ I < N, got {index}/{count}"),
+            ));
+        }
+        let n = self.points.len();
+        let (start, end) = (index * n / count, (index + 1) * n / count);
+        self.points = self.points.drain(start..end).collect();
+        Ok(())
+    }
+
     /// The request of one point: the base with the point's values put in.
     pub fn request(&self, point: &PlannedPoint) -> Result<AnalysisRequest, InputError> {
         let mut v = self.base.clone();
