@@ -25,7 +25,8 @@ for _ in $(seq 1 100); do
 done
 
 echo "+ schemathesis run openapi/openapi.json --url http://127.0.0.1:$port"
-"$venv/bin/schemathesis" run openapi/openapi.json \
+SCHEMATHESIS_HOOKS=schemathesis_hooks PYTHONPATH="scripts${PYTHONPATH:+:$PYTHONPATH}" \
+  "$venv/bin/schemathesis" run openapi/openapi.json \
   --url "http://127.0.0.1:$port" \
   --checks not_a_server_error,status_code_conformance,content_type_conformance,response_schema_conformance \
   --max-examples "${SCHEMATHESIS_MAX_EXAMPLES:-40}" \
