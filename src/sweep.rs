@@ -293,18 +293,45 @@ pub fn run_collect_with(
 
 type Factored = Arc<OnceLock<Result<Arc<VlmSystem>, InputError>>>;
 
-/// The factored lattices of the geometries met most recently. Bounded: a
-/// sweep over the geometry itself must not hold every matrix at once.
+/// The factored lattices of the geometries met most recently. Bounded in
+/// count and in bytes: a sweep over the geometry itself must not hold every
+/// matrix at once (4000 panels factor into 128 MB).
 pub struct LatticeCache {
     entries: Mutex<VecDeque<(String, Factored)>>,
     capacity: usize,
+    budget_bytes: usize,
 }
+
+/// What the cache may hold beyond the systems in use.
+const CACHE_BUDGET_BYTES: usize = 256 << 20;
 
 impl LatticeCache {
     pub fn new(capacity: usize) -> LatticeCache {
         LatticeCache {
             entries: Mutex::new(VecDeque::new()),
             capacity: capacity.max(1),
+            budget_bytes: CACHE_BUDGET_BYTES,
+        }
+    }
+
+    /// Drops the oldest systems until the factored ones fit the budget
+    /// (always keeping the newest, which a point is about to use).
+    fn trim(&self) {
+        let Ok(mut entries) = self.entries.lock() else {
+            return;
+        };
+        let bytes = |cell: &Factored| match cell.get() {
+            Some(Ok(system)) => {
+                let n = system.lattice().panels.len();
+                n * n * std::mem::size_of::<f64>()
+            }
+            _ => 0,
+        };
+        let mut total: usize = entries.iter().map(|(_, c)| bytes(c)).sum();
+        while entries.len() > 1 && total > self.budget_bytes {
+            if let Some((_, c)) = entries.pop_front() {
+                total -= bytes(&c);
+            }
         }
     }
 }
@@ -336,7 +363,55 @@ impl SystemSource for LatticeCache {
             }
         };
         // Threads that need the same geometry wait for one factorization.
-        cell.get_or_init(|| build_system(geometry, mach, limits))
-            .clone()
+        let system = cell
+            .get_or_init(|| build_system(geometry, mach, limits))
+            .clone();
+        self.trim();
+        system
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wing(span_m: f64) -> GeometryDto {
+        let mut g = crate::reference::sail_geometry();
+        if let Some(p) = g.parametric.as_mut() {
+            p.wing.span_m = span_m;
+        }
+        g
+    }
+
+    #[test]
+    fn one_geometry_is_factored_once_and_the_cache_stays_bounded() {
+        let cache = LatticeCache::new(2);
+        let limits = GeometryLimits::default();
+        let a = cache.system(&wing(8.0), None, &limits).expect("valid");
+        let again = cache.system(&wing(8.0), None, &limits).expect("valid");
+        assert!(
+            Arc::ptr_eq(&a, &again),
+            "the same geometry shares one factorization"
+        );
+        let other_mach = cache.system(&wing(8.0), Some(0.3), &limits).expect("valid");
+        assert!(
+            !Arc::ptr_eq(&a, &other_mach),
+            "another Mach number is another system"
+        );
+        let _ = cache.system(&wing(7.0), None, &limits).expect("valid");
+        assert_eq!(cache.entries.lock().map(|e| e.len()).unwrap_or(0), 2);
+        let evicted = cache.system(&wing(8.0), None, &limits).expect("valid");
+        assert!(!Arc::ptr_eq(&a, &evicted), "the oldest entry was dropped");
+    }
+
+    #[test]
+    fn the_byte_budget_evicts_before_the_count_does() {
+        let mut cache = LatticeCache::new(10);
+        cache.budget_bytes = 1;
+        let limits = GeometryLimits::default();
+        for span in [7.0, 7.5, 8.0] {
+            let _ = cache.system(&wing(span), None, &limits).expect("valid");
+        }
+        assert_eq!(cache.entries.lock().map(|e| e.len()).unwrap_or(0), 1);
     }
 }
