@@ -73,6 +73,7 @@ fn sweeps(c: &mut Criterion) {
         limits: AnalysisLimits::default(),
         point_deadline_s: 60.0,
         deadline: None,
+        stop: None,
     };
     let along_cl = sweep_request(
         "/control/value",
@@ -94,7 +95,7 @@ fn sweeps(c: &mut Criterion) {
             group.bench_function(format!("{name}_{threads}_threads"), |b| {
                 b.iter(|| {
                     let plan = request.plan(10_000).expect("valid sweep");
-                    let results = run_collect(plan, settings, threads, &|_| {});
+                    let results = run_collect(plan, settings.clone(), threads, &|_| {});
                     assert!(results.iter().all(|r| r.error.is_none()));
                     black_box(results)
                 })

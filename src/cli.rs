@@ -427,6 +427,7 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         limits: AnalysisLimits::default(),
         point_deadline_s: args.point_deadline_s,
         deadline: None,
+        stop: None,
     };
     crate::sweep::run_collect_with(plan, settings, threads, &|r: SweepResultDto| {
         if r.error.is_some() {

@@ -106,6 +106,7 @@ pub fn run(study: &StudyFile, path: &Path, threads: usize) -> Result<StudyOutput
         limits: AnalysisLimits::default(),
         point_deadline_s: 60.0,
         deadline: None,
+        stop: None,
     };
     let results = run_collect(plan, settings, threads, &|_| {});
     let failed = results.iter().filter(|r| r.error.is_some()).count();

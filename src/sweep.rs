@@ -26,13 +26,16 @@ use crate::wire::geometry::GeometryDto;
 use crate::wire::sweep::{PointErrorDto, PointSummaryDto, SweepOutput, SweepPlan, SweepResultDto};
 
 /// How a sweep runs.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct SweepSettings {
     pub limits: AnalysisLimits,
     /// Longest one point may take, s.
     pub point_deadline_s: f64,
     /// Points not started by then are reported as past the deadline.
     pub deadline: Option<Instant>,
+    /// Once set (the service is shutting down), points not started are
+    /// reported as refused, so that a long sweep does not hold up the drain.
+    pub stop: Option<Arc<AtomicBool>>,
 }
 
 /// Where results go; `false` means nobody is listening any more.
@@ -183,6 +186,14 @@ impl SweepJob {
         let now = Instant::now();
         if self.settings.deadline.is_some_and(|d| now >= d) {
             return self.entry(i, Err(PointErrorDto::deadline()));
+        }
+        if self
+            .settings
+            .stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::SeqCst))
+        {
+            return self.entry(i, Err(PointErrorDto::shutting_down()));
         }
         let point = &self.plan.points[i];
         let request = match self.plan.request(point) {

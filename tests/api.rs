@@ -785,3 +785,37 @@ async fn a_client_that_leaves_cancels_its_sweep() {
     }
     server.stop().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn shutdown_ends_a_long_sweep_with_the_points_not_started_refused() {
+    let server = start(config()).await;
+    let mut r = reqwest::Client::new()
+        .post(format!("{}/v1/sweep", server.base))
+        .header("accept", "application/x-ndjson")
+        .json(&geometry_sweep(400))
+        .send()
+        .await
+        .unwrap();
+    let mut text = String::from_utf8(r.chunk().await.unwrap().unwrap().to_vec()).unwrap();
+    let stopping = std::time::Instant::now();
+    let stop = tokio::spawn(server.stop());
+    while let Some(chunk) = r.chunk().await.unwrap() {
+        text.push_str(std::str::from_utf8(&chunk).unwrap());
+    }
+    stop.await.unwrap();
+    let drained = stopping.elapsed();
+    let lines: Vec<Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 400, "every point is answered");
+    let refused = lines
+        .iter()
+        .filter(|l| l["error"]["type"] == "/problems/shutting-down")
+        .count();
+    assert!(refused > 100, "{refused} refused");
+    assert!(
+        drained < Duration::from_secs(2),
+        "the drain took {drained:?}"
+    );
+}

@@ -28,6 +28,7 @@ fn settings() -> SweepSettings {
         limits: AnalysisLimits::default(),
         point_deadline_s: 60.0,
         deadline: None,
+        stop: None,
     }
 }
 

@@ -66,6 +66,7 @@ pub async fn sweep(
         limits: state.config.analysis_limits(),
         point_deadline_s: state.config.deadline_s,
         deadline: Some(started + Duration::from_secs_f64(state.config.sweep_deadline_s)),
+        stop: Some(Arc::clone(&state.draining)),
     };
     let (tx, mut rx) = mpsc::unbounded_channel::<Message>();
     // Lines are serialised on the worker, keeping the runtime free.

@@ -300,7 +300,8 @@ fn set(doc: &mut Value, pointer: &str, value: Value) {
 /// HTTP status (the sweep itself succeeded).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct PointErrorDto {
-    /// `/problems/invalid-request`, `/problems/no-equilibrium` or `/problems/deadline-exceeded`.
+    /// `/problems/invalid-request`, `/problems/no-equilibrium`, `/problems/deadline-exceeded`
+    /// or `/problems/shutting-down`.
     #[serde(rename = "type")]
     pub kind: String,
     pub title: String,
@@ -348,6 +349,16 @@ impl PointErrorDto {
                 diagnostics: Some(diagnostics),
             },
             AnalysisError::Deadline => PointErrorDto::deadline(),
+        }
+    }
+
+    pub fn shutting_down() -> PointErrorDto {
+        PointErrorDto {
+            kind: "/problems/shutting-down".into(),
+            title: "Shutting down".into(),
+            detail: "the service began shutting down before this point started; retry it".into(),
+            errors: Vec::new(),
+            diagnostics: None,
         }
     }
 
