@@ -365,18 +365,25 @@ impl OrderedWriter {
 fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     use std::io::Write;
     let request: SweepRequest = from_json(&read_text(&args.file)?)?;
-    let mut plan = request.plan(args.max_points)?;
-    if let Some(spec) = &args.shard {
-        let parsed = spec
-            .split_once('/')
-            .and_then(|(i, n)| Some((i.trim().parse().ok()?, n.trim().parse().ok()?)));
-        let Some((index, count)) = parsed else {
-            return Err(
-                InputError::field("--shard", format!("expected I/N, got \"{spec}\"")).into(),
-            );
-        };
-        plan.shard(index, count)?;
-    }
+    let shard = match &args.shard {
+        None => None,
+        Some(spec) => {
+            let parsed = spec
+                .split_once('/')
+                .and_then(|(i, n)| Some((i.trim().parse().ok()?, n.trim().parse().ok()?)));
+            match parsed {
+                Some(p) => Some(p),
+                None => {
+                    return Err(InputError::field(
+                        "--shard",
+                        format!("expected I/N, got \"{spec}\""),
+                    )
+                    .into());
+                }
+            }
+        }
+    };
+    let plan = request.plan_shard(args.max_points, shard)?;
     let first = plan.points.first().map_or(0, |p| p.index);
     if !(args.point_deadline_s.is_finite() && args.point_deadline_s > 0.0) {
         return Err(InputError::field("--point-deadline-s", "must be a positive number").into());

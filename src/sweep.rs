@@ -60,21 +60,23 @@ pub struct Slot {
 }
 
 impl SweepJob {
-    /// Cuts the points into segments for `parallelism` threads.
+    /// Cuts the points into segments; `parallelism` sizes the lattice cache.
     pub fn new(
         plan: SweepPlan,
         settings: SweepSettings,
         parallelism: usize,
         sink: Sink,
     ) -> SweepJob {
-        let n = plan.points.len();
-        // Four segments per thread balance the load; longer ones would
-        // continue further but leave a thread idle at the end.
-        let length = n.div_ceil(4 * parallelism.max(1)).max(1);
-        let segments: VecDeque<Range<usize>> = (0..n)
-            .step_by(length)
-            .map(|s| s..(s + length).min(n))
-            .collect();
+        // Segments of a fixed length, cut where a row along the control
+        // ends, so that which points continue from a neighbour (and so the
+        // last digits of every answer) does not depend on the thread count.
+        let mut segments: VecDeque<Range<usize>> = VecDeque::new();
+        for i in 0..plan.points.len() {
+            match segments.back_mut() {
+                Some(r) if r.len() < SEGMENT && only_control_differs(&plan, i - 1, i) => r.end += 1,
+                _ => segments.push_back(i..i + 1),
+            }
+        }
         SweepJob {
             segment_count: segments.len(),
             segments: Mutex::new(segments),
@@ -201,14 +203,16 @@ impl SweepJob {
             Err(e) => return self.entry(i, Err(PointErrorDto::from_input(e))),
         };
         let limits = &self.settings.limits;
-        let estimate = if self.plan.estimate {
-            estimate::estimate(&request, limits).ok()
-        } else {
-            None
-        };
         let mut problem = match request.to_problem_with(limits, &self.cache) {
             Ok(p) => p,
             Err(e) => return self.entry(i, Err(PointErrorDto::from_input(e))),
+        };
+        // The closed forms have no answer for some states the full model
+        // reaches (e.g. a roll past the 45° optimum); the point then has none.
+        let estimate = if self.plan.estimate {
+            estimate::closed_forms(&problem.problem).ok()
+        } else {
+            None
         };
         let mut deadline = now + Duration::from_secs_f64(self.settings.point_deadline_s);
         if let Some(d) = self.settings.deadline {
@@ -219,7 +223,7 @@ impl SweepJob {
         // design is a different problem, and a cold start is more reliable.
         let warm = previous
             .as_ref()
-            .filter(|(j, _)| self.only_control_differs(*j, i))
+            .filter(|(j, _)| only_control_differs(&self.plan, *j, i))
             .map(|(_, s)| s);
         match analyze_from(&problem, warm) {
             Ok((analysis, state)) => {
@@ -232,15 +236,21 @@ impl SweepJob {
             }
         }
     }
+}
 
-    fn only_control_differs(&self, a: usize, b: usize) -> bool {
-        let (pa, pb) = (&self.plan.points[a], &self.plan.points[b]);
-        pa.candidate == pb.candidate
-            && pa
-                .coordinates
-                .iter()
-                .all(|(k, v)| k == "/control/value" || pb.coordinates.get(k) == Some(v))
-    }
+/// Points per segment: long enough to continue along the control, short
+/// enough to share a 1-D sweep between threads.
+const SEGMENT: usize = 25;
+
+/// Whether point `b` differs from point `a` only in the control value.
+fn only_control_differs(plan: &SweepPlan, a: usize, b: usize) -> bool {
+    let (pa, pb) = (&plan.points[a], &plan.points[b]);
+    pa.candidate == pb.candidate
+        && pa.coordinates.len() == pb.coordinates.len()
+        && pa
+            .coordinates
+            .iter()
+            .all(|(k, v)| k == "/control/value" || pb.coordinates.get(k) == Some(v))
 }
 
 /// Runs a whole sweep on `threads` scoped threads of this process (the
@@ -305,44 +315,18 @@ pub fn run_collect_with(
 type Factored = Arc<OnceLock<Result<Arc<VlmSystem>, InputError>>>;
 
 /// The factored lattices of the geometries met most recently. Bounded in
-/// count and in bytes: a sweep over the geometry itself must not hold every
-/// matrix at once (4000 panels factor into 128 MB).
+/// count: a sweep over the geometry itself must not keep every system. (A
+/// system keeps its unit solutions, not its LU: about 2 MB at 4000 panels.)
 pub struct LatticeCache {
     entries: Mutex<VecDeque<(String, Factored)>>,
     capacity: usize,
-    budget_bytes: usize,
 }
-
-/// What the cache may hold beyond the systems in use.
-const CACHE_BUDGET_BYTES: usize = 256 << 20;
 
 impl LatticeCache {
     pub fn new(capacity: usize) -> LatticeCache {
         LatticeCache {
             entries: Mutex::new(VecDeque::new()),
             capacity: capacity.max(1),
-            budget_bytes: CACHE_BUDGET_BYTES,
-        }
-    }
-
-    /// Drops the oldest systems until the factored ones fit the budget
-    /// (always keeping the newest, which a point is about to use).
-    fn trim(&self) {
-        let Ok(mut entries) = self.entries.lock() else {
-            return;
-        };
-        let bytes = |cell: &Factored| match cell.get() {
-            Some(Ok(system)) => {
-                let n = system.lattice().panels.len();
-                n * n * std::mem::size_of::<f64>()
-            }
-            _ => 0,
-        };
-        let mut total: usize = entries.iter().map(|(_, c)| bytes(c)).sum();
-        while entries.len() > 1 && total > self.budget_bytes {
-            if let Some((_, c)) = entries.pop_front() {
-                total -= bytes(&c);
-            }
         }
     }
 }
@@ -374,11 +358,8 @@ impl SystemSource for LatticeCache {
             }
         };
         // Threads that need the same geometry wait for one factorization.
-        let system = cell
-            .get_or_init(|| build_system(geometry, mach, limits))
-            .clone();
-        self.trim();
-        system
+        cell.get_or_init(|| build_system(geometry, mach, limits))
+            .clone()
     }
 }
 
@@ -413,16 +394,5 @@ mod tests {
         assert_eq!(cache.entries.lock().map(|e| e.len()).unwrap_or(0), 2);
         let evicted = cache.system(&wing(8.0), None, &limits).expect("valid");
         assert!(!Arc::ptr_eq(&a, &evicted), "the oldest entry was dropped");
-    }
-
-    #[test]
-    fn the_byte_budget_evicts_before_the_count_does() {
-        let mut cache = LatticeCache::new(10);
-        cache.budget_bytes = 1;
-        let limits = GeometryLimits::default();
-        for span in [7.0, 7.5, 8.0] {
-            let _ = cache.system(&wing(span), None, &limits).expect("valid");
-        }
-        assert_eq!(cache.entries.lock().map(|e| e.len()).unwrap_or(0), 1);
     }
 }

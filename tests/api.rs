@@ -819,3 +819,37 @@ async fn shutdown_ends_a_long_sweep_with_the_points_not_started_refused() {
         "the drain took {drained:?}"
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_second_sweep_is_refused_while_single_analyses_still_get_through() {
+    let server = start(config()).await;
+    let client = reqwest::Client::new();
+    let mut first = client
+        .post(format!("{}/v1/sweep", server.base))
+        .header("accept", "application/x-ndjson")
+        .json(&geometry_sweep(300))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(first.status(), 200);
+    let _ = first.chunk().await.unwrap();
+    // The first sweep holds one unit per worker; the queue stays for single requests.
+    let second = client
+        .post(format!("{}/v1/sweep", server.base))
+        .json(&geometry_sweep(4))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(second.status(), 503);
+    for _ in 0..2 {
+        let r = client
+            .post(format!("{}/v1/analyze", server.base))
+            .json(&reference())
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status(), 200);
+    }
+    drop(first);
+    server.stop().await;
+}

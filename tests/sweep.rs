@@ -259,3 +259,53 @@ fn the_table_has_a_column_per_coordinate_and_round_trips_through_csv() {
     let bound = back.numbers("closed_form_max_drift_mps").expect("bound");
     assert!(bound[0] >= drift[0], "{} < {}", bound[0], drift[0]);
 }
+
+#[test]
+fn shards_are_contiguous_blocks_that_cover_the_sweep_once() {
+    let values: Vec<f64> = (0..10).map(|i| 0.1 + 0.05 * f64::from(i)).collect();
+    let r = request(json!({
+        "base": base(),
+        "grid": [
+            {"pointer": "/sail/mass_kg", "values": [10.0, 20.0, 30.0]},
+            {"pointer": "/control/value", "values": values}
+        ]
+    }));
+    let mut all = Vec::new();
+    for i in 0..7 {
+        let p = r.plan_shard(100, Some((i, 7))).expect("a shard");
+        let idx: Vec<usize> = p.points.iter().map(|p| p.index).collect();
+        assert!(idx.windows(2).all(|w| w[1] == w[0] + 1), "{idx:?}");
+        all.extend(idx);
+    }
+    assert_eq!(all, (0..30).collect::<Vec<_>>());
+    // Sharded points are the same points.
+    let whole = r.plan(100).expect("the sweep");
+    let last = r.plan_shard(100, Some((6, 7))).expect("a shard");
+    assert_eq!(last.points[0], whole.points[last.points[0].index]);
+    // A shard index near usize::MAX does not overflow.
+    let huge = r
+        .plan_shard(100, Some((usize::MAX - 1, usize::MAX)))
+        .expect("a shard");
+    assert!(huge.points.len() <= 1);
+    assert!(r.plan_shard(100, Some((7, 7))).is_err());
+}
+
+#[test]
+fn a_sweep_sets_a_bounded_number_of_distinct_fields() {
+    let candidates: Vec<Value> = (0..70)
+        .map(|i| json!({"set": {format!("/sail/controls_deg/flap{i}"): 1.0}}))
+        .collect();
+    let e = request(json!({"base": base(), "candidates": candidates}))
+        .plan(1000)
+        .expect_err("too many fields");
+    match e {
+        InputError::Invalid(errors) => {
+            assert!(
+                errors
+                    .iter()
+                    .any(|e| e.message.contains("at most 64 distinct fields"))
+            )
+        }
+        other => panic!("{other:?}"),
+    }
+}

@@ -55,8 +55,8 @@ spec:
       containers:
         - name: sweep
           image: sailtrim:0.1.0
-          args: ["sweep", "/sweep/in/sweep.json", "--format", "ndjson",
-                 "--threads", "1", "--shard", "$(JOB_COMPLETION_INDEX)/100"]
+          args: ["sweep", "/sweep/in/sweep.json", "--format", "ndjson", "--threads", "1",
+                 "--max-points", "1000000", "--shard", "$(JOB_COMPLETION_INDEX)/100"]
           resources:
             requests:
               cpu: "1"

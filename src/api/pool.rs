@@ -28,6 +28,9 @@ pub enum PoolError {
 pub struct SolverPool {
     sender: SyncSender<Job>,
     admitted: Arc<AtomicUsize>,
+    /// Admitted units of batch jobs (sweeps), at most one per worker in all:
+    /// the queue's slots always stay open to single requests.
+    batch_units: Arc<AtomicUsize>,
     running: Arc<AtomicUsize>,
     workers: usize,
     capacity: usize,
@@ -54,6 +57,7 @@ impl SolverPool {
         SolverPool {
             sender,
             admitted: Arc::new(AtomicUsize::new(0)),
+            batch_units: Arc::new(AtomicUsize::new(0)),
             running,
             workers,
             capacity,
@@ -109,7 +113,8 @@ impl SolverPool {
 
 impl SolverPool {
     /// Admits up to `slots` units of one batch job at once — at least one,
-    /// else [`PoolError::Overloaded`] — and returns how many. Each unit calls
+    /// else [`PoolError::Overloaded`] — and returns how many. All batches
+    /// together hold at most one unit per worker. Each unit calls
     /// `step` on a worker with its own state from `init`, and queues itself
     /// again after every call, so that other jobs interleave with a long
     /// batch in arrival order; a unit ends when `step` returns `false`.
@@ -126,8 +131,13 @@ impl SolverPool {
     {
         let mut admitted = 0;
         while admitted < slots.max(1) {
+            if self.batch_units.fetch_add(1, Ordering::SeqCst) >= self.workers {
+                self.batch_units.fetch_sub(1, Ordering::SeqCst);
+                break;
+            }
             if self.admitted.fetch_add(1, Ordering::SeqCst) >= self.capacity {
                 self.admitted.fetch_sub(1, Ordering::SeqCst);
+                self.batch_units.fetch_sub(1, Ordering::SeqCst);
                 break;
             }
             admitted += 1;
@@ -139,6 +149,7 @@ impl SolverPool {
             let unit = BatchUnit {
                 sender: self.sender.clone(),
                 admitted: Arc::clone(&self.admitted),
+                batch_units: Arc::clone(&self.batch_units),
                 state: init(),
                 step: Arc::clone(&step),
                 span: tracing::Span::current(),
@@ -153,6 +164,7 @@ impl SolverPool {
 struct BatchUnit<S, F> {
     sender: SyncSender<Job>,
     admitted: Arc<AtomicUsize>,
+    batch_units: Arc<AtomicUsize>,
     state: S,
     step: Arc<F>,
     span: tracing::Span,
@@ -169,6 +181,7 @@ where
     fn enqueue(self) {
         let sender = self.sender.clone();
         let admitted = Arc::clone(&self.admitted);
+        let batch_units = Arc::clone(&self.batch_units);
         let job: Job = Box::new(move || {
             let mut unit = self;
             let go_on = {
@@ -183,11 +196,13 @@ where
         });
         if sender.try_send(job).is_err() {
             admitted.fetch_sub(1, Ordering::SeqCst);
+            batch_units.fetch_sub(1, Ordering::SeqCst);
         }
     }
 
     fn release(self) {
         self.admitted.fetch_sub(1, Ordering::SeqCst);
+        self.batch_units.fetch_sub(1, Ordering::SeqCst);
     }
 }
 

@@ -56,7 +56,8 @@ pub async fn sweep(
         .get_all(header::ACCEPT)
         .iter()
         .filter_map(|v| v.to_str().ok())
-        .any(|v| v.to_ascii_lowercase().contains(NDJSON));
+        .flat_map(|v| v.split(','))
+        .any(accepts_ndjson);
     let plan = request
         .plan(state.config.max_sweep_points)
         .map_err(Problem::from)?;
@@ -126,4 +127,30 @@ pub async fn sweep(
         results,
     })
     .into_response())
+}
+
+/// Whether one media range of `Accept` asks for NDJSON (and not with `q=0`).
+fn accepts_ndjson(range: &str) -> bool {
+    let mut parts = range.split(';').map(|p| p.trim().to_ascii_lowercase());
+    let is_ndjson = parts.next().is_some_and(|t| t == NDJSON);
+    let refused = parts.any(|p| {
+        p.strip_prefix("q=")
+            .and_then(|q| q.trim().parse::<f64>().ok())
+            .is_some_and(|q| q <= 0.0)
+    });
+    is_ndjson && !refused
+}
+
+#[cfg(test)]
+mod tests {
+    use super::accepts_ndjson;
+
+    #[test]
+    fn ndjson_is_streamed_only_when_accepted() {
+        assert!(accepts_ndjson("application/x-ndjson"));
+        assert!(accepts_ndjson(" Application/X-NDJSON ; q=0.5"));
+        assert!(!accepts_ndjson("application/x-ndjson;q=0"));
+        assert!(!accepts_ndjson("application/json"));
+        assert!(!accepts_ndjson("application/x-ndjsonx"));
+    }
 }

@@ -750,6 +750,12 @@ impl AnalysisRequest {
             gravity,
         };
         problem.validate().map_err(|e| problem_error(&e))?;
+        if optimize.is_some() && !problem.aero.has_elevator() {
+            return Err(InputError::field(
+                "/control/mode",
+                "a sail without an elevator trims itself: there is no control setting to search; use the `elevator` mode with value 0",
+            ));
+        }
         Ok(AnalysisProblem {
             problem,
             options,

@@ -95,7 +95,8 @@ pub fn estimate(
     closed_forms(&p).map_err(|m| InputError::field("", m))
 }
 
-fn closed_forms(p: &Problem) -> Result<EstimateResponse, String> {
+/// The closed forms of a validated problem.
+pub fn closed_forms(p: &Problem) -> Result<EstimateResponse, String> {
     let sail = &p.sail;
     let mass_b = p.balloon_mass_kg().map_err(|e| e.to_string())?;
     let g = &p.gravity;

@@ -69,6 +69,9 @@ pub enum SweepOutput {
     Summary,
 }
 
+/// Most distinct fields one sweep may set.
+pub const MAX_FIELDS: usize = 64;
+
 /// One planned point: where it sits in the sweep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannedPoint {
@@ -93,6 +96,16 @@ pub struct SweepPlan {
 impl SweepRequest {
     /// Checks the base and every pointer and lists the points.
     pub fn plan(&self, max_points: usize) -> Result<SweepPlan, InputError> {
+        self.plan_shard(max_points, None)
+    }
+
+    /// As [`Self::plan`], listing only shard `I` of `N`: a contiguous block
+    /// of the points (continuation along the control still works), indices kept.
+    pub fn plan_shard<'a>(
+        &'a self,
+        max_points: usize,
+        shard: Option<(usize, usize)>,
+    ) -> Result<SweepPlan, InputError> {
         if let Err(InputError::Invalid(errors)) = from_value::<AnalysisRequest>(self.base.clone()) {
             return Err(InputError::Invalid(
                 errors
@@ -104,23 +117,9 @@ impl SweepRequest {
                     .collect(),
             ));
         }
+        // Sizes first: they are cheap, and they bound the work that follows.
         let mut errors = Vec::new();
-        let mut seen: Vec<&str> = Vec::new();
         for (i, axis) in self.grid.iter().enumerate() {
-            let at = format!("/grid/{i}/pointer");
-            if let Err(m) = settable(&self.base, &axis.pointer, axis.values.first()) {
-                errors.push(FieldError {
-                    pointer: at.clone(),
-                    message: m,
-                });
-            }
-            if seen.contains(&axis.pointer.as_str()) {
-                errors.push(FieldError {
-                    pointer: at,
-                    message: format!("{} is already an axis", axis.pointer),
-                });
-            }
-            seen.push(&axis.pointer);
             if axis.values.is_empty() {
                 errors.push(FieldError {
                     pointer: format!("/grid/{i}/values"),
@@ -135,9 +134,63 @@ impl SweepRequest {
                     message: "a candidate sets at least one field".into(),
                 });
             }
-            for p in cand.set.keys() {
+        }
+        if !errors.is_empty() {
+            return Err(InputError::Invalid(errors));
+        }
+        let cells = self
+            .grid
+            .iter()
+            .try_fold(1usize, |n, a| n.checked_mul(a.values.len()));
+        let total = cells.and_then(|n| n.checked_mul(self.candidates.len().max(1)));
+        let total = match total {
+            Some(n) if (1..=max_points).contains(&n) => n,
+            _ => {
+                return Err(InputError::field(
+                    "",
+                    format!(
+                        "a sweep has 1–{max_points} points (candidates × grid values); this one has {}",
+                        total.map_or("more than 2^64".to_string(), |n| n.to_string())
+                    ),
+                ));
+            }
+        };
+        let cells = cells.unwrap_or(1);
+        // Each distinct field is checked once (a probe parses the whole base).
+        let mut checked: Vec<(&str, Result<(), String>)> = Vec::new();
+        let mut check = |pointer: &'a str, probe: Option<&Value>| -> Result<(), String> {
+            if let Some((_, r)) = checked.iter().find(|(p, _)| *p == pointer) {
+                return r.clone();
+            }
+            let r = if checked.len() >= MAX_FIELDS {
+                Err(format!("a sweep sets at most {MAX_FIELDS} distinct fields"))
+            } else {
+                settable(&self.base, pointer, probe)
+            };
+            checked.push((pointer, r.clone()));
+            r
+        };
+        let mut seen: Vec<&str> = Vec::new();
+        for (i, axis) in self.grid.iter().enumerate() {
+            let at = format!("/grid/{i}/pointer");
+            if let Err(m) = check(&axis.pointer, axis.values.first()) {
+                errors.push(FieldError {
+                    pointer: at.clone(),
+                    message: m,
+                });
+            }
+            if seen.contains(&axis.pointer.as_str()) {
+                errors.push(FieldError {
+                    pointer: at,
+                    message: format!("{} is already an axis", axis.pointer),
+                });
+            }
+            seen.push(&axis.pointer);
+        }
+        for (c, cand) in self.candidates.iter().enumerate() {
+            for (p, v) in &cand.set {
                 let at = format!("/candidates/{c}/set/{}", super::pointer_token(p));
-                if let Err(m) = settable(&self.base, p, cand.set.get(p)) {
+                if let Err(m) = check(p, Some(v)) {
                     errors.push(FieldError {
                         pointer: at.clone(),
                         message: m,
@@ -150,58 +203,52 @@ impl SweepRequest {
                     });
                 }
             }
+            if errors.len() > 100 {
+                break;
+            }
         }
         if !errors.is_empty() {
             return Err(InputError::Invalid(errors));
         }
-        let cells = self
-            .grid
-            .iter()
-            .try_fold(1usize, |n, a| n.checked_mul(a.values.len()));
-        let total = cells.and_then(|n| n.checked_mul(self.candidates.len().max(1)));
-        match total {
-            Some(n) if (1..=max_points).contains(&n) => {}
-            _ => {
+        let range = match shard {
+            None => 0..total,
+            Some((index, count)) if count > 0 && index < count => {
+                // In u128: index × total cannot overflow there.
+                let at = |k: usize| (k as u128 * total as u128 / count as u128) as usize;
+                at(index)..at(index + 1)
+            }
+            Some((index, count)) => {
                 return Err(InputError::field(
-                    "",
-                    format!(
-                        "a sweep has 1–{max_points} points (candidates × grid values); this one has {}",
-                        total.map_or("more than 2^64".to_string(), |n| n.to_string())
-                    ),
+                    "--shard",
+                    format!("expected I/N with 0 ≤ I < N, got {index}/{count}"),
                 ));
             }
-        }
-        let cells = cells.unwrap_or(1);
-        let mut points = Vec::new();
-        let candidates: Vec<Option<usize>> = if self.candidates.is_empty() {
-            vec![None]
-        } else {
-            (0..self.candidates.len()).map(Some).collect()
         };
-        for c in candidates {
-            for cell in 0..cells {
-                let mut coordinates = Map::new();
-                if let Some(c) = c {
-                    for (p, v) in &self.candidates[c].set {
-                        coordinates.insert(p.clone(), v.clone());
-                    }
+        let mut points = Vec::with_capacity(range.len());
+        for index in range {
+            let (c, cell) = (index / cells, index % cells);
+            let candidate = (!self.candidates.is_empty()).then_some(c);
+            let mut coordinates = Map::new();
+            if let Some(c) = candidate {
+                for (p, v) in &self.candidates[c].set {
+                    coordinates.insert(p.clone(), v.clone());
                 }
-                // Row-major: the last axis varies fastest.
-                let mut rest = cell;
-                let mut picks = vec![0; self.grid.len()];
-                for (k, axis) in self.grid.iter().enumerate().rev() {
-                    picks[k] = rest % axis.values.len();
-                    rest /= axis.values.len();
-                }
-                for (axis, &k) in self.grid.iter().zip(&picks) {
-                    coordinates.insert(axis.pointer.clone(), axis.values[k].clone());
-                }
-                points.push(PlannedPoint {
-                    index: points.len(),
-                    candidate: c,
-                    coordinates,
-                });
             }
+            // Row-major: the last axis varies fastest.
+            let mut rest = cell;
+            let mut picks = vec![0; self.grid.len()];
+            for (k, axis) in self.grid.iter().enumerate().rev() {
+                picks[k] = rest % axis.values.len();
+                rest /= axis.values.len();
+            }
+            for (axis, &k) in self.grid.iter().zip(&picks) {
+                coordinates.insert(axis.pointer.clone(), axis.values[k].clone());
+            }
+            points.push(PlannedPoint {
+                index,
+                candidate,
+                coordinates,
+            });
         }
         Ok(SweepPlan {
             base: self.base.clone(),
@@ -223,21 +270,6 @@ impl SweepRequest {
 }
 
 impl SweepPlan {
-    /// Keeps shard `index` of `count`: a contiguous block of the points (so
-    /// that continuation along the control still works), indices unchanged.
-    pub fn shard(&mut self, index: usize, count: usize) -> Result<(), InputError> {
-        if count == 0 || index >= count {
-            return Err(InputError::field(
-                "--shard",
-                format!("expected I/N with 0 ≤ I < N, got {index}/{count}"),
-            ));
-        }
-        let n = self.points.len();
-        let (start, end) = (index * n / count, (index + 1) * n / count);
-        self.points = self.points.drain(start..end).collect();
-        Ok(())
-    }
-
     /// The request of one point: the base with the point's values put in.
     pub fn request(&self, point: &PlannedPoint) -> Result<AnalysisRequest, InputError> {
         let mut v = self.base.clone();
@@ -300,8 +332,8 @@ fn set(doc: &mut Value, pointer: &str, value: Value) {
 /// HTTP status (the sweep itself succeeded).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct PointErrorDto {
-    /// `/problems/invalid-request`, `/problems/no-equilibrium`, `/problems/deadline-exceeded`
-    /// or `/problems/shutting-down`.
+    /// `/problems/invalid-request`, `/problems/malformed-json`, `/problems/no-equilibrium`,
+    /// `/problems/deadline-exceeded`, `/problems/shutting-down` or `/problems/internal`.
     #[serde(rename = "type")]
     pub kind: String,
     pub title: String,

@@ -36,6 +36,9 @@ impl Default for SolverOptions {
     }
 }
 
+/// How far past a limit (in CL, or rad) a state must be to be flagged.
+pub(crate) const LIMIT_MARGIN: f64 = 1e-9;
+
 /// Why the solver stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StopReason {
@@ -103,8 +106,15 @@ pub(super) fn solve(
     if let Some(previous) = warm {
         let x = problem.scale(&previous.unknowns());
         let out = newton(problem, mass, x, options, &mut evaluations);
-        if out.reason == StopReason::Converged || out.reason == StopReason::DeadlineExceeded {
+        if out.reason == StopReason::DeadlineExceeded {
             return finish(problem, mass, out, 0, evaluations);
+        }
+        if out.reason == StopReason::Converged {
+            // A root that is no answer (a slack tether, the sail above the
+            // balloon) may be a neighbour's branch: the cold start decides.
+            if let Ok(eq) = finish(problem, mass, out, 0, evaluations) {
+                return Ok(eq);
+            }
         }
     }
     let x0 = start(problem, mass, &mut evaluations)?;
@@ -202,10 +212,12 @@ fn finish(
         return Err(EquilibriumError::SailAboveBalloon);
     }
     let sail = &problem.sail;
+    // A state at a limit (CL = CL_max asked for) is not past it: the
+    // margin keeps the flags from hanging on the solver's last digits.
     let flags = Flags {
-        stall: state.loads.cl.abs() > sail.cl_max,
-        section_stall: state.loads.max_section_cl > sail.section_cl_max,
-        elevator_saturated: state.elevator_rad.abs() > sail.elevator_limit_rad,
+        stall: state.loads.cl.abs() > sail.cl_max + LIMIT_MARGIN,
+        section_stall: state.loads.max_section_cl > sail.section_cl_max + LIMIT_MARGIN,
+        elevator_saturated: state.elevator_rad.abs() > sail.elevator_limit_rad + LIMIT_MARGIN,
         outside_wind_table: !state.wind_in_range,
     };
     Ok(Equilibrium {
