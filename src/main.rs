@@ -41,6 +41,7 @@ fn main() {
 fn serve_blocking(args: ServeArgs) {
     serve::init_logging();
     let runtime = match tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(args.io_threads.max(1))
         .enable_all()
         .build()
     {
