@@ -159,7 +159,7 @@ def main():
             plot("drift", "Drift against the centre of mass's spanwise position", "mass_arm_m",
                  "cross_wind_drift_mps", "spanwise distance of the centre of mass from the tether, m",
                  "cross-wind drift, m/s",
-                 y_reference="closed_form_drift_mps", y_reference_label="closed form"),
+                 y_reference="closed_form_max_drift_mps", y_reference_label="closed-form maximum"),
             plot("margin", "Static margin", "mass_arm_m", "static_margin",
                  "spanwise distance of the centre of mass from the tether, m",
                  "static margin, chords"),
