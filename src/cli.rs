@@ -466,9 +466,10 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     }
     w.out.flush().map_err(write_error)?;
     eprintln!(
-        "{} of {n} points solved, {failed} failed, in {elapsed:.2} s ({:.1} points/s on {threads} threads)",
+        "{} of {n} points solved, {failed} failed, in {elapsed:.2} s ({:.1} points/s on {threads} thread{})",
         n - failed,
-        n as f64 / elapsed.max(1e-9)
+        n as f64 / elapsed.max(1e-9),
+        if threads == 1 { "" } else { "s" }
     );
     Ok(())
 }
