@@ -430,7 +430,24 @@ async fn start(config: Config) -> Server {
     }
 }
 
+const NDJSON: &str = "application/x-ndjson";
+
 impl Server {
+    /// POSTs `body` as JSON to `path`, with `accept` when given.
+    async fn post(
+        &self,
+        client: &reqwest::Client,
+        path: &str,
+        body: &Value,
+        accept: Option<&str>,
+    ) -> reqwest::Response {
+        let mut request = client.post(format!("{}{path}", self.base)).json(body);
+        if let Some(a) = accept {
+            request = request.header("accept", a);
+        }
+        request.send().await.expect("the server answers")
+    }
+
     async fn stop(mut self) {
         if let Some(tx) = self.stop.take() {
             let _ = tx.send(());
@@ -443,12 +460,9 @@ impl Server {
 async fn the_reference_design_over_http_equals_the_cli_answer() {
     let server = start(config()).await;
     let client = reqwest::Client::new();
-    let http: Value = client
-        .post(format!("{}/v1/analyze", server.base))
-        .json(&reference())
-        .send()
+    let http: Value = server
+        .post(&client, "/v1/analyze", &reference(), None)
         .await
-        .unwrap()
         .json()
         .await
         .unwrap();
@@ -517,12 +531,14 @@ async fn a_deadline_that_expires_stops_the_work_with_a_problem() {
         ..config()
     })
     .await;
-    let r = reqwest::Client::new()
-        .post(format!("{}/v1/analyze", server.base))
-        .json(&heavy_request())
-        .send()
-        .await
-        .unwrap();
+    let r = server
+        .post(
+            &reqwest::Client::new(),
+            "/v1/analyze",
+            &heavy_request(),
+            None,
+        )
+        .await;
     assert_eq!(r.status().as_u16(), 504);
     let v: Value = r.json().await.unwrap();
     assert_eq!(v["type"], "/problems/deadline-exceeded");
@@ -721,12 +737,9 @@ async fn single_analyses_are_served_between_the_points_of_a_sweep() {
         }
     });
     tokio::time::sleep(Duration::from_millis(100)).await;
-    let r = client
-        .post(format!("{}/v1/analyze", server.base))
-        .json(&reference())
-        .send()
-        .await
-        .unwrap();
+    let r = server
+        .post(&client, "/v1/analyze", &reference(), None)
+        .await;
     assert_eq!(r.status(), 200);
     assert!(
         !sweep.is_finished(),
@@ -746,33 +759,23 @@ async fn a_client_that_leaves_cancels_its_sweep() {
     })
     .await;
     let client = reqwest::Client::new();
-    let mut r = client
-        .post(format!("{}/v1/sweep", server.base))
-        .header("accept", "application/x-ndjson")
-        .json(&geometry_sweep(2000))
-        .send()
-        .await
-        .unwrap();
+    let mut r = server
+        .post(&client, "/v1/sweep", &geometry_sweep(2000), Some(NDJSON))
+        .await;
     assert_eq!(r.status(), 200);
     let _ = r.chunk().await.unwrap();
     // While the sweep holds the only slot, analyses are refused.
-    let busy = client
-        .post(format!("{}/v1/analyze", server.base))
-        .json(&reference())
-        .send()
-        .await
-        .unwrap();
+    let busy = server
+        .post(&client, "/v1/analyze", &reference(), None)
+        .await;
     assert_eq!(busy.status(), 503);
     drop(r);
     // Once the server notices, the slot frees within a point or two.
     let deadline = std::time::Instant::now() + Duration::from_secs(10);
     loop {
-        let s = client
-            .post(format!("{}/v1/analyze", server.base))
-            .json(&reference())
-            .send()
+        let s = server
+            .post(&client, "/v1/analyze", &reference(), None)
             .await
-            .unwrap()
             .status();
         if s == 200 {
             break;
@@ -789,13 +792,14 @@ async fn a_client_that_leaves_cancels_its_sweep() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn shutdown_ends_a_long_sweep_with_the_points_not_started_refused() {
     let server = start(config()).await;
-    let mut r = reqwest::Client::new()
-        .post(format!("{}/v1/sweep", server.base))
-        .header("accept", "application/x-ndjson")
-        .json(&geometry_sweep(400))
-        .send()
-        .await
-        .unwrap();
+    let mut r = server
+        .post(
+            &reqwest::Client::new(),
+            "/v1/sweep",
+            &geometry_sweep(400),
+            Some(NDJSON),
+        )
+        .await;
     let mut text = String::from_utf8(r.chunk().await.unwrap().unwrap().to_vec()).unwrap();
     let stopping = std::time::Instant::now();
     let stop = tokio::spawn(server.stop());
@@ -824,30 +828,20 @@ async fn shutdown_ends_a_long_sweep_with_the_points_not_started_refused() {
 async fn a_second_sweep_is_refused_while_single_analyses_still_get_through() {
     let server = start(config()).await;
     let client = reqwest::Client::new();
-    let mut first = client
-        .post(format!("{}/v1/sweep", server.base))
-        .header("accept", "application/x-ndjson")
-        .json(&geometry_sweep(300))
-        .send()
-        .await
-        .unwrap();
+    let mut first = server
+        .post(&client, "/v1/sweep", &geometry_sweep(300), Some(NDJSON))
+        .await;
     assert_eq!(first.status(), 200);
     let _ = first.chunk().await.unwrap();
     // The first sweep holds one unit per worker; the queue stays for single requests.
-    let second = client
-        .post(format!("{}/v1/sweep", server.base))
-        .json(&geometry_sweep(4))
-        .send()
-        .await
-        .unwrap();
+    let second = server
+        .post(&client, "/v1/sweep", &geometry_sweep(4), None)
+        .await;
     assert_eq!(second.status(), 503);
     for _ in 0..2 {
-        let r = client
-            .post(format!("{}/v1/analyze", server.base))
-            .json(&reference())
-            .send()
-            .await
-            .unwrap();
+        let r = server
+            .post(&client, "/v1/analyze", &reference(), None)
+            .await;
         assert_eq!(r.status(), 200);
     }
     drop(first);
