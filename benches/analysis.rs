@@ -14,9 +14,11 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 use sailtrim::reference;
+use sailtrim::run;
 use sailtrim::sweep::{SweepSettings, run_collect};
-use sailtrim::wire::analysis::{AnalysisLimits, analyze};
-use sailtrim::wire::vlm;
+use sailtrim::wire::convert::AnalysisLimits;
+use sailtrim::wire::response::AnalysisResponse;
+use sailtrim_physics::analysis::analyze;
 
 fn benches(c: &mut Criterion) {
     let limits = AnalysisLimits::default();
@@ -25,32 +27,24 @@ fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("reference_design");
     group.sample_size(30);
     group.bench_function("vlm_only", |b| {
-        b.iter(|| {
-            let problem = vlm_request
-                .to_problem(&limits.geometry)
-                .expect("valid request");
-            black_box(vlm::analyze(&problem, &vlm_request).expect("solves"))
-        })
+        b.iter(|| black_box(run::aero(&vlm_request, &limits.geometry, None).expect("solves")))
     });
     group.bench_function("full_analysis", |b| {
-        b.iter(|| {
-            let problem = analysis_request.to_problem(&limits).expect("valid request");
-            black_box(analyze(&problem).expect("converges"))
-        })
+        b.iter(|| black_box(run::analysis(&analysis_request, &limits, None).expect("converges")))
     });
     // The same design on a 1.5 mm line of 1.5 g/m (issue 6): one RK4 march per residual.
     let mut with_line = analysis_request.clone();
     with_line.tether.linear_density_kg_m = 0.0015;
     with_line.tether.diameter_m = 0.0015;
     group.bench_function("full_analysis_with_tether_mass_and_drag", |b| {
-        b.iter(|| {
-            let problem = with_line.to_problem(&limits).expect("valid request");
-            black_box(analyze(&problem).expect("converges"))
-        })
+        b.iter(|| black_box(run::analysis(&with_line, &limits, None).expect("converges")))
     });
-    let problem = analysis_request.to_problem(&limits).expect("valid request");
+    let converted = analysis_request.to_problem(&limits).expect("valid request");
     group.bench_function("equilibrium_after_factorization", |b| {
-        b.iter(|| black_box(analyze(&problem).expect("converges")))
+        b.iter(|| {
+            let a = analyze(&converted.problem, &converted.options).expect("converges");
+            black_box(AnalysisResponse::from(&a))
+        })
     });
     group.finish();
 }
@@ -59,7 +53,7 @@ fn sweep_request(pointer: &str, values: Vec<f64>) -> sailtrim::wire::sweep::Swee
     sailtrim::wire::sweep::SweepRequest {
         base: serde_json::to_value(reference::analysis_request()).expect("serialisable"),
         candidates: Vec::new(),
-        grid: vec![sailtrim::wire::sweep::GridAxisDto {
+        grid: vec![sailtrim::wire::sweep::GridAxis {
             pointer: pointer.into(),
             values: values.into_iter().map(serde_json::Value::from).collect(),
         }],

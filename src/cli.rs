@@ -9,15 +9,17 @@ use clap::{Args, Parser, Subcommand};
 use sailtrim_physics::geometry::GeometryLimits;
 
 use crate::reference;
+use crate::run;
 use crate::serve::ServeArgs;
 use crate::sweep::SweepSettings;
-use crate::wire::analysis::{self, AnalysisError, AnalysisLimits, AnalysisRequest};
-use crate::wire::estimate;
-use crate::wire::geometry::GeometryDto;
-use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResultDto};
+use crate::wire::convert::AnalysisLimits;
+use crate::wire::diagnostics::{Failure, ProblemType};
+use crate::wire::geometry::Geometry;
+use crate::wire::request::AnalysisRequest;
+use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResult};
 use crate::wire::table;
-use crate::wire::vlm::{VlmRequest, analyze};
-use crate::wire::{InputError, atmosphere::atmosphere, from_json};
+use crate::wire::vlm::VlmRequest;
+use crate::wire::{InputError, from_json};
 
 #[derive(Debug, Parser)]
 #[command(
@@ -155,13 +157,9 @@ pub struct VlmArgs {
 /// Why a command failed.
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
-    #[error("{0}")]
-    Input(#[from] InputError),
-    #[error("no equilibrium: {message}\n{diagnostics}")]
-    NoEquilibrium {
-        message: String,
-        diagnostics: String,
-    },
+    /// The one vocabulary of the service: invalid input, no equilibrium, past the deadline.
+    #[error("{}", describe(.0))]
+    Failure(Box<Failure>),
     #[error("cannot read {path}: {source}")]
     Read {
         path: String,
@@ -176,11 +174,54 @@ pub enum CliError {
     },
 }
 
+impl From<Failure> for CliError {
+    fn from(f: Failure) -> CliError {
+        CliError::Failure(Box::new(f))
+    }
+}
+
+impl From<InputError> for CliError {
+    fn from(e: InputError) -> CliError {
+        CliError::Failure(Box::new(e.into()))
+    }
+}
+
+/// A failure as the command line prints it: the title and detail, each
+/// field by pointer, and the diagnostics as JSON.
+fn describe(f: &Failure) -> String {
+    let mut out = match f.problem_type() {
+        ProblemType::NoEquilibrium => format!("no equilibrium: {}", f.detail),
+        ProblemType::MalformedJson => format!("malformed JSON: {}", f.detail),
+        ProblemType::InvalidRequest => f
+            .errors
+            .iter()
+            .map(|e| {
+                if e.pointer.is_empty() {
+                    e.message.clone()
+                } else {
+                    format!("{}: {}", e.pointer, e.message)
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n"),
+        _ => format!("{}: {}", f.title.to_lowercase(), f.detail),
+    };
+    if let Some(d) = &f.diagnostics {
+        out.push('\n');
+        out.push_str(&to_json(d));
+    }
+    out
+}
+
 impl CliError {
-    /// Exit status: 2 for bad input, 3 when no equilibrium was found.
+    /// Exit status: 2 for bad input, 3 when no equilibrium was found, 4 past the deadline.
     pub fn exit_code(&self) -> i32 {
         match self {
-            CliError::NoEquilibrium { .. } => 3,
+            CliError::Failure(f) => match f.problem_type() {
+                ProblemType::NoEquilibrium => 3,
+                ProblemType::DeadlineExceeded => 4,
+                _ => 2,
+            },
             _ => 2,
         }
     }
@@ -231,7 +272,9 @@ pub fn run(command: Command) -> Result<String, CliError> {
                 .collect::<Vec<_>>()
                 .join("\n"))
         }
-        Command::Atmosphere { altitude_m } => Ok(to_json(&atmosphere(altitude_m, "altitude_m")?)),
+        Command::Atmosphere { altitude_m } => {
+            Ok(to_json(&run::atmosphere(altitude_m, "altitude_m")?))
+        }
         Command::Example { which } => match which {
             ExampleKind::Analyze => Ok(to_json(&reference::analysis_request())),
             ExampleKind::Vlm => Ok(to_json(&reference::vlm_request())),
@@ -239,29 +282,16 @@ pub fn run(command: Command) -> Result<String, CliError> {
         Command::Vlm(args) => vlm(args),
         Command::Estimate { file } => {
             let request = analysis_request(file)?;
-            Ok(to_json(&estimate::estimate(
+            Ok(to_json(&run::estimate(
                 &request,
                 &AnalysisLimits::default(),
+                None,
             )?))
         }
         Command::Analyze { file } => {
             let request = analysis_request(file)?;
-            let problem = request.to_problem(&AnalysisLimits::default())?;
-            match analysis::analyze(&problem) {
-                Ok(r) => Ok(to_json(&r)),
-                Err(AnalysisError::Input(e)) => Err(e.into()),
-                Err(AnalysisError::NoEquilibrium {
-                    message,
-                    diagnostics,
-                }) => Err(CliError::NoEquilibrium {
-                    message,
-                    diagnostics: to_json(&diagnostics),
-                }),
-                Err(AnalysisError::Deadline) => Err(CliError::NoEquilibrium {
-                    message: "the solve ran past its deadline".into(),
-                    diagnostics: "{}".into(),
-                }),
-            }
+            let (response, _) = run::analysis(&request, &AnalysisLimits::default(), None)?;
+            Ok(to_json(&response))
         }
     }
 }
@@ -277,9 +307,9 @@ fn vlm(args: VlmArgs) -> Result<String, CliError> {
     let mut request = if let Some(path) = &args.avl {
         let path = path.display().to_string();
         VlmRequest {
-            geometry: GeometryDto {
+            geometry: Geometry {
                 avl: Some(read_text(&path)?),
-                ..GeometryDto::default()
+                ..Geometry::default()
             },
             condition: Default::default(),
             trim: None,
@@ -314,8 +344,7 @@ fn vlm(args: VlmArgs) -> Result<String, CliError> {
     let limits = GeometryLimits {
         max_panels: args.max_panels,
     };
-    let problem = request.to_problem(&limits)?;
-    Ok(to_json(&analyze(&problem, &request)?))
+    Ok(to_json(&run::aero(&request, &limits, None)?))
 }
 
 /// Writes rows in input order as the points finish (out of order).
@@ -324,13 +353,13 @@ struct OrderedWriter {
     format: SweepFormat,
     columns: table::Columns,
     next: usize,
-    pending: std::collections::BTreeMap<usize, SweepResultDto>,
-    all: Vec<SweepResultDto>,
+    pending: std::collections::BTreeMap<usize, SweepResult>,
+    all: Vec<SweepResult>,
     error: Option<std::io::Error>,
 }
 
 impl OrderedWriter {
-    fn push(&mut self, r: SweepResultDto) {
+    fn push(&mut self, r: SweepResult) {
         self.pending.insert(r.index, r);
         while let Some(r) = self.pending.remove(&self.next) {
             self.next += 1;
@@ -436,7 +465,7 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
         deadline: None,
         stop: None,
     };
-    crate::sweep::run_collect_with(plan, settings, threads, &|r: SweepResultDto| {
+    crate::sweep::run_collect_with(plan, settings, threads, &|r: SweepResult| {
         if r.error.is_some() {
             let f = failed.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
             bar.set_message(format!("{f} failed"));

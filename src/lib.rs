@@ -5,8 +5,10 @@
 
 pub mod api;
 pub mod cli;
+pub mod lattices;
 pub mod plot;
 pub mod reference;
+pub mod run;
 pub mod serve;
 pub mod study;
 pub mod sweep;

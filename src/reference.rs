@@ -22,32 +22,31 @@
 //!   the thesis's 20 m/s difference between 35 and 20 km;
 //! - control CL = 0.8: below CL_max with a margin (our choice).
 
-use crate::wire::analysis::{
-    AnalysisRequest, BalloonDto, ControlDto, ControlModeDto, SailDto, TetherDto, WindDto,
-    WindRowDto,
+use crate::wire::geometry::{Geometry, Parametric, Polar, Tail, Wing};
+use crate::wire::request::{
+    AnalysisRequest, Balloon, Control, ControlMode, Sail, Tether, Wind, WindComponents, WindRow,
 };
-use crate::wire::geometry::{GeometryDto, ParametricDto, PolarDto, TailDto, WingDto};
-use crate::wire::vlm::{ConditionDto, VlmRequest};
+use crate::wire::vlm::{FlowCondition, VlmRequest};
 
 /// The reference sail's geometry.
-pub fn sail_geometry() -> GeometryDto {
-    GeometryDto {
-        parametric: Some(ParametricDto {
-            wing: WingDto {
+pub fn sail_geometry() -> Geometry {
+    Geometry {
+        parametric: Some(Parametric {
+            wing: Wing {
                 span_m: 8.0,
                 root_chord_m: 1.6,
                 tip_chord_m: 1.0,
                 quarter_chord_sweep_deg: 0.0,
                 naca: Some("4412".into()),
                 tip_twist_deg: 0.0,
-                profile_polar: Some(PolarDto {
+                profile_polar: Some(Polar {
                     cd0: 0.012,
                     cd2: 0.0,
                 }),
                 chordwise_panels: 12,
                 spanwise_panels: 40,
             },
-            tail: Some(TailDto {
+            tail: Some(Tail {
                 span_m: 3.0,
                 chord_m: 0.8,
                 arm_m: 4.0,
@@ -55,7 +54,7 @@ pub fn sail_geometry() -> GeometryDto {
                 normal_offset_m: 0.0,
                 elevator_chord_fraction: 0.35,
                 naca: None,
-                profile_polar: Some(PolarDto {
+                profile_polar: Some(Polar {
                     cd0: 0.010,
                     cd2: 0.0,
                 }),
@@ -63,7 +62,7 @@ pub fn sail_geometry() -> GeometryDto {
                 spanwise_panels: 16,
             }),
         }),
-        ..GeometryDto::default()
+        ..Geometry::default()
     }
 }
 
@@ -71,10 +70,10 @@ pub fn sail_geometry() -> GeometryDto {
 pub fn vlm_request() -> VlmRequest {
     VlmRequest {
         geometry: sail_geometry(),
-        condition: ConditionDto {
+        condition: FlowCondition {
             alpha_deg: 4.0,
             controls_deg: [("elevator".to_string(), 0.0)].into_iter().collect(),
-            ..ConditionDto::default()
+            ..FlowCondition::default()
         },
         trim: None,
     }
@@ -94,7 +93,7 @@ fn reference_center_of_mass_m() -> [f64; 3] {
 /// The reference design as an analysis request.
 pub fn analysis_request() -> AnalysisRequest {
     AnalysisRequest {
-        sail: SailDto {
+        sail: Sail {
             mass_kg: 50.0,
             center_of_mass_m: reference_center_of_mass_m(),
             tether_point_m: [0.25 * 1.6, 0.0, 0.0],
@@ -105,14 +104,14 @@ pub fn analysis_request() -> AnalysisRequest {
             elevator_control: "elevator".into(),
             controls_deg: Default::default(),
         },
-        balloon: BalloonDto {
+        balloon: Balloon {
             mass_kg: None,
             float_altitude_m: Some(35_000.0),
             volume_m3: None,
             radius_m: Some(50.0),
             drag_coefficient: 0.47,
         },
-        tether: TetherDto {
+        tether: Tether {
             length_m: 15_000.0,
             linear_density_kg_m: 0.0,
             diameter_m: 0.0,
@@ -121,20 +120,22 @@ pub fn analysis_request() -> AnalysisRequest {
             steps: sailtrim_physics::tether::Cable::DEFAULT_STEPS,
             compare_massless: false,
         },
-        wind: WindDto {
+        wind: Wind {
             // The linear shear of 10 m/s at 20 km to 30 m/s at 35 km, continued
             // a kilometre beyond both so that the equilibrium stays inside the table.
             profile: [19_000.0, 20_000.0, 35_000.0, 36_000.0]
                 .into_iter()
-                .map(|h| WindRowDto {
-                    altitude_m: h,
-                    east_mps: 10.0 + 20.0 * (h - 20_000.0) / 15_000.0,
-                    north_mps: 0.0,
+                .map(|h| {
+                    WindRow::Components(WindComponents {
+                        altitude_m: h,
+                        east_mps: 10.0 + 20.0 * (h - 20_000.0) / 15_000.0,
+                        north_mps: 0.0,
+                    })
                 })
                 .collect(),
         },
-        control: ControlDto {
-            mode: ControlModeDto::Cl,
+        control: Control {
+            mode: ControlMode::Cl,
             value: Some(0.8),
             variable: None,
         },
@@ -152,11 +153,11 @@ pub fn sweep_request() -> crate::wire::sweep::SweepRequest {
         base: serde_json::to_value(analysis_request()).unwrap_or_default(),
         candidates: Vec::new(),
         grid: vec![
-            crate::wire::sweep::GridAxisDto {
+            crate::wire::sweep::GridAxis {
                 pointer: "/sail/mass_kg".into(),
                 values: vec![json!(10.0), json!(50.0)],
             },
-            crate::wire::sweep::GridAxisDto {
+            crate::wire::sweep::GridAxis {
                 pointer: "/control/value".into(),
                 values: vec![json!(0.2), json!(0.4), json!(0.6), json!(0.8), json!(1.0)],
             },

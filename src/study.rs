@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::plot::{Chart, Series, render_svg};
 use crate::sweep::{SweepSettings, run_collect};
-use crate::wire::analysis::AnalysisLimits;
+use crate::wire::convert::AnalysisLimits;
 use crate::wire::sweep::SweepRequest;
 use crate::wire::table::{Columns, Table};
 use crate::wire::{InputError, from_json};

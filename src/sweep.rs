@@ -12,18 +12,17 @@ use std::collections::VecDeque;
 use std::ops::Range;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
+use sailtrim_physics::analysis::{Analysis, analyze_from};
 use sailtrim_physics::equilibrium::State;
-use sailtrim_physics::geometry::GeometryLimits;
-use sailtrim_physics::vlm::VlmSystem;
 
-use crate::wire::InputError;
-use crate::wire::analysis::{AnalysisLimits, SystemSource, analyze_from, build_system};
-use crate::wire::estimate;
-use crate::wire::geometry::GeometryDto;
-use crate::wire::sweep::{PointErrorDto, PointSummaryDto, SweepOutput, SweepPlan, SweepResultDto};
+use crate::lattices::LatticeCache;
+use crate::wire::convert::AnalysisLimits;
+use crate::wire::diagnostics::{Failure, ProblemType};
+use crate::wire::response::{AnalysisResponse, closed_form};
+use crate::wire::sweep::{PointSummary, SweepOutput, SweepPlan, SweepResult};
 
 /// How a sweep runs.
 #[derive(Debug, Clone)]
@@ -39,7 +38,7 @@ pub struct SweepSettings {
 }
 
 /// Where results go; `false` means nobody is listening any more.
-pub type Sink = Box<dyn Fn(SweepResultDto) -> bool + Send + Sync>;
+pub type Sink = Box<dyn Fn(SweepResult) -> bool + Send + Sync>;
 
 /// A sweep in progress, shared by the threads that run it.
 pub struct SweepJob {
@@ -130,15 +129,10 @@ impl SweepJob {
                 slot.previous = None;
                 self.entry(
                     i,
-                    Err(PointErrorDto {
-                        kind: "/problems/internal".into(),
-                        title: "Internal error".into(),
-                        detail:
-                            "the analysis of this point failed; the cause is in the service's log"
-                                .into(),
-                        errors: Vec::new(),
-                        diagnostics: None,
-                    }),
+                    Err(Failure::new(
+                        ProblemType::Internal,
+                        "the analysis of this point failed; the cause is in the service's log",
+                    )),
                 )
             }
         };
@@ -149,19 +143,9 @@ impl SweepJob {
         true
     }
 
-    fn entry(
-        &self,
-        i: usize,
-        outcome: Result<
-            (
-                Option<crate::wire::analysis::AnalysisResponse>,
-                Option<estimate::EstimateResponse>,
-            ),
-            PointErrorDto,
-        >,
-    ) -> SweepResultDto {
+    fn entry(&self, i: usize, outcome: Result<Analysis, Failure>) -> SweepResult {
         let point = &self.plan.points[i];
-        let mut r = SweepResultDto {
+        let mut r = SweepResult {
             index: point.index,
             candidate: self.plan.label(point),
             coordinates: point.coordinates.clone(),
@@ -171,12 +155,15 @@ impl SweepJob {
             error: None,
         };
         match outcome {
-            Ok((analysis, estimate)) => {
-                r.estimate = estimate;
-                match (self.plan.output, analysis) {
-                    (SweepOutput::Full, Some(a)) => r.result = Some(a),
-                    (SweepOutput::Summary, Some(a)) => r.summary = Some(PointSummaryDto::of(&a)),
-                    (_, None) => {}
+            Ok(analysis) => {
+                // The closed forms have no answer for some states the full
+                // model reaches (e.g. a roll past the 45° optimum); the point
+                // then has none.
+                r.estimate = closed_form(&analysis);
+                let response = AnalysisResponse::from(&analysis);
+                match self.plan.output {
+                    SweepOutput::Full => r.result = Some(response),
+                    SweepOutput::Summary => r.summary = Some(PointSummary::of(&response)),
                 }
             }
             Err(e) => r.error = Some(e),
@@ -184,10 +171,10 @@ impl SweepJob {
         r
     }
 
-    fn run_point(&self, i: usize, previous: &mut Option<(usize, State)>) -> SweepResultDto {
+    fn run_point(&self, i: usize, previous: &mut Option<(usize, State)>) -> SweepResult {
         let now = Instant::now();
         if self.settings.deadline.is_some_and(|d| now >= d) {
-            return self.entry(i, Err(PointErrorDto::deadline()));
+            return self.entry(i, Err(Failure::deadline(None)));
         }
         if self
             .settings
@@ -195,44 +182,38 @@ impl SweepJob {
             .as_ref()
             .is_some_and(|s| s.load(Ordering::SeqCst))
         {
-            return self.entry(i, Err(PointErrorDto::shutting_down()));
+            return self.entry(i, Err(Failure::shutting_down()));
         }
         let point = &self.plan.points[i];
         let request = match self.plan.request(point) {
             Ok(r) => r,
-            Err(e) => return self.entry(i, Err(PointErrorDto::from_input(e))),
+            Err(e) => return self.entry(i, Err(e.into())),
         };
         let limits = &self.settings.limits;
-        let mut problem = match request.to_problem_with(limits, &self.cache) {
+        let mut converted = match request.to_problem_with(limits, &self.cache) {
             Ok(p) => p,
-            Err(e) => return self.entry(i, Err(PointErrorDto::from_input(e))),
+            Err(e) => return self.entry(i, Err(e.into())),
         };
-        // The closed forms have no answer for some states the full model
-        // reaches (e.g. a roll past the 45° optimum); the point then has none.
-        let estimate = if self.plan.estimate {
-            estimate::closed_forms(&problem.problem).ok()
-        } else {
-            None
-        };
+        converted.options.closed_form = self.plan.estimate;
         let mut deadline = now + Duration::from_secs_f64(self.settings.point_deadline_s);
         if let Some(d) = self.settings.deadline {
             deadline = deadline.min(d);
         }
-        problem.options.deadline = Some(deadline);
+        converted.options.solver.deadline = Some(deadline);
         // Continue from the previous point only along the control: another
         // design is a different problem, and a cold start is more reliable.
         let warm = previous
             .as_ref()
             .filter(|(j, _)| only_control_differs(&self.plan, *j, i))
             .map(|(_, s)| s);
-        match analyze_from(&problem, warm) {
-            Ok((analysis, state)) => {
-                *previous = Some((i, state));
-                self.entry(i, Ok((Some(analysis), estimate)))
+        match analyze_from(&converted.problem, &converted.options, warm) {
+            Ok(analysis) => {
+                *previous = Some((i, analysis.equilibrium.state.clone()));
+                self.entry(i, Ok(analysis))
             }
             Err(e) => {
                 *previous = None;
-                self.entry(i, Err(PointErrorDto::from_analysis(e)))
+                self.entry(i, Err(Failure::analysis(e, &request, None)))
             }
         }
     }
@@ -273,8 +254,8 @@ pub fn run_collect(
     plan: SweepPlan,
     settings: SweepSettings,
     threads: usize,
-    progress: &(dyn Fn(&SweepResultDto) + Sync),
-) -> Vec<SweepResultDto> {
+    progress: &(dyn Fn(&SweepResult) + Sync),
+) -> Vec<SweepResult> {
     let results = Mutex::new(Vec::with_capacity(plan.points.len()));
     run_collect_with(plan, settings, threads, &|r| {
         progress(&r);
@@ -293,10 +274,10 @@ pub fn run_collect_with(
     plan: SweepPlan,
     settings: SweepSettings,
     threads: usize,
-    each: &(dyn Fn(SweepResultDto) + Sync),
+    each: &(dyn Fn(SweepResult) + Sync),
 ) {
     std::thread::scope(|s| {
-        let (tx, rx) = std::sync::mpsc::channel::<SweepResultDto>();
+        let (tx, rx) = std::sync::mpsc::channel::<SweepResult>();
         let job = SweepJob::new(
             plan,
             settings,
@@ -310,89 +291,4 @@ pub fn run_collect_with(
         });
         run_local(&job, threads);
     });
-}
-
-type Factored = Arc<OnceLock<Result<Arc<VlmSystem>, InputError>>>;
-
-/// The factored lattices of the geometries met most recently. Bounded in
-/// count: a sweep over the geometry itself must not keep every system. (A
-/// system keeps its unit solutions, not its LU: about 2 MB at 4000 panels.)
-pub struct LatticeCache {
-    entries: Mutex<VecDeque<(String, Factored)>>,
-    capacity: usize,
-}
-
-impl LatticeCache {
-    pub fn new(capacity: usize) -> LatticeCache {
-        LatticeCache {
-            entries: Mutex::new(VecDeque::new()),
-            capacity: capacity.max(1),
-        }
-    }
-}
-
-impl SystemSource for LatticeCache {
-    fn system(
-        &self,
-        geometry: &GeometryDto,
-        mach: Option<f64>,
-        limits: &GeometryLimits,
-    ) -> Result<Arc<VlmSystem>, InputError> {
-        let Ok(key) = serde_json::to_string(&(geometry, mach, limits.max_panels)) else {
-            return build_system(geometry, mach, limits);
-        };
-        let cell = {
-            let Ok(mut entries) = self.entries.lock() else {
-                return build_system(geometry, mach, limits);
-            };
-            match entries.iter().position(|(k, _)| *k == key) {
-                Some(i) => Arc::clone(&entries[i].1),
-                None => {
-                    let cell: Factored = Arc::new(OnceLock::new());
-                    if entries.len() >= self.capacity {
-                        entries.pop_front();
-                    }
-                    entries.push_back((key, Arc::clone(&cell)));
-                    cell
-                }
-            }
-        };
-        // Threads that need the same geometry wait for one factorization.
-        cell.get_or_init(|| build_system(geometry, mach, limits))
-            .clone()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn wing(span_m: f64) -> GeometryDto {
-        let mut g = crate::reference::sail_geometry();
-        if let Some(p) = g.parametric.as_mut() {
-            p.wing.span_m = span_m;
-        }
-        g
-    }
-
-    #[test]
-    fn one_geometry_is_factored_once_and_the_cache_stays_bounded() {
-        let cache = LatticeCache::new(2);
-        let limits = GeometryLimits::default();
-        let a = cache.system(&wing(8.0), None, &limits).expect("valid");
-        let again = cache.system(&wing(8.0), None, &limits).expect("valid");
-        assert!(
-            Arc::ptr_eq(&a, &again),
-            "the same geometry shares one factorization"
-        );
-        let other_mach = cache.system(&wing(8.0), Some(0.3), &limits).expect("valid");
-        assert!(
-            !Arc::ptr_eq(&a, &other_mach),
-            "another Mach number is another system"
-        );
-        let _ = cache.system(&wing(7.0), None, &limits).expect("valid");
-        assert_eq!(cache.entries.lock().map(|e| e.len()).unwrap_or(0), 2);
-        let evicted = cache.system(&wing(8.0), None, &limits).expect("valid");
-        assert!(!Arc::ptr_eq(&a, &evicted), "the oldest entry was dropped");
-    }
 }

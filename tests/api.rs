@@ -404,6 +404,57 @@ fn the_committed_openapi_document_is_the_generated_one() {
     );
 }
 
+/// Every property of `schema` (recursively) that has neither a description
+/// nor a `$ref` (whose schema documents itself), by path.
+fn undocumented(schema: &Value, path: &str, out: &mut Vec<String>) {
+    match schema {
+        Value::Object(m) => {
+            if let Some(Value::Object(props)) = m.get("properties") {
+                for (name, p) in props {
+                    let described =
+                        |v: &Value| v.get("description").is_some() || v.get("$ref").is_some();
+                    let documented = described(p)
+                        || p.get("oneOf")
+                            .and_then(Value::as_array)
+                            .is_some_and(|alts| alts.iter().any(described));
+                    if !documented {
+                        out.push(format!("{path}.{name}"));
+                    }
+                }
+            }
+            for (k, v) in m {
+                let next = if k == "properties" {
+                    path.to_string()
+                } else {
+                    format!("{path}/{k}")
+                };
+                undocumented(v, &next, out);
+            }
+        }
+        Value::Array(items) => items.iter().for_each(|v| undocumented(v, path, out)),
+        _ => {}
+    }
+}
+
+#[test]
+fn every_property_of_the_contract_is_described_and_no_schema_is_named_after_its_rust_type() {
+    let v: Value = serde_json::from_str(&sailtrim::api::openapi::document_json()).unwrap();
+    let schemas = v["components"]["schemas"].as_object().expect("schemas");
+    let mut missing = Vec::new();
+    for (name, schema) in schemas {
+        undocumented(schema, name, &mut missing);
+    }
+    assert!(
+        missing.is_empty(),
+        "properties without a description: {missing:#?}"
+    );
+    let internal: Vec<&String> = schemas.keys().filter(|k| k.ends_with("Dto")).collect();
+    assert!(
+        internal.is_empty(),
+        "schemas named after their Rust type: {internal:?}"
+    );
+}
+
 // ---------- end to end, over a real socket ----------
 
 struct Server {

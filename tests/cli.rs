@@ -453,10 +453,14 @@ fn an_analysis_without_an_equilibrium_exits_with_status_3_and_diagnostics() {
     }
     no_equilibrium(&analyze_file(&request, "calm"), &["no relative wind"]);
 
-    // A balloon that cannot carry the sail.
+    // A balloon that cannot carry the sail: an input error on the field it
+    // was sized by (issue 11), not a failed solve.
     let mut request = analysis_example();
     request["balloon"]["radius_m"] = Value::from(10.0);
-    no_equilibrium(&analyze_file(&request, "small"), &["cannot float"]);
+    fails_with(
+        &analyze_file(&request, "small"),
+        &["/balloon/radius_m", "cannot carry"],
+    );
 }
 
 fn sweep_file(name: &str, body: &Value) -> std::path::PathBuf {

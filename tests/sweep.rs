@@ -4,11 +4,12 @@
 
 use serde_json::{Value, json};
 
+use sailtrim::run;
 use sailtrim::sweep::{SweepSettings, run_collect};
 use sailtrim::wire::InputError;
-use sailtrim::wire::analysis::{AnalysisLimits, analyze};
+use sailtrim::wire::convert::AnalysisLimits;
 use sailtrim::wire::from_json;
-use sailtrim::wire::sweep::{SweepPlan, SweepRequest, SweepResultDto};
+use sailtrim::wire::sweep::{SweepPlan, SweepRequest, SweepResult};
 use sailtrim::wire::table::{Columns, Table};
 
 fn base() -> Value {
@@ -32,7 +33,7 @@ fn settings() -> SweepSettings {
     }
 }
 
-fn run(v: Value, threads: usize) -> Vec<SweepResultDto> {
+fn run(v: Value, threads: usize) -> Vec<SweepResult> {
     run_collect(plan(v), settings(), threads, &|_| {})
 }
 
@@ -170,12 +171,7 @@ fn continuation_along_the_control_gives_the_single_analyses() {
         let swept = r.result.as_ref().expect("every point solves");
         let mut single = sailtrim::reference::analysis_request();
         single.control.value = Some(*cl);
-        let single = analyze(
-            &single
-                .to_problem(&AnalysisLimits::default())
-                .expect("valid"),
-        )
-        .expect("solves");
+        let (single, _) = run::analysis(&single, &AnalysisLimits::default(), None).expect("solves");
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-12);
         assert!(
             rel(

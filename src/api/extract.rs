@@ -8,6 +8,7 @@ use axum::http::{StatusCode, header};
 use serde::de::DeserializeOwned;
 
 use super::problem::Problem;
+use crate::wire::diagnostics::ProblemType;
 use crate::wire::from_json;
 
 /// A request body parsed as `T`.
@@ -36,10 +37,8 @@ where
         if !(essence == "application/json"
             || (essence.starts_with("application/") && essence.ends_with("+json")))
         {
-            return Err(Problem::new(
-                StatusCode::UNSUPPORTED_MEDIA_TYPE,
-                "unsupported-media-type",
-                "Unsupported media type",
+            return Err(Problem::of(
+                ProblemType::UnsupportedMediaType,
                 format!(
                     "the body must be application/json, got {}",
                     if essence.is_empty() {
@@ -52,10 +51,8 @@ where
         }
         let bytes = Bytes::from_request(req, state).await.map_err(|rejection| {
             if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
-                Problem::new(
-                    StatusCode::PAYLOAD_TOO_LARGE,
-                    "body-too-large",
-                    "Body too large",
+                Problem::of(
+                    ProblemType::BodyTooLarge,
                     "the request body exceeds the service's limit",
                 )
             } else {

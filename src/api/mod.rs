@@ -27,7 +27,7 @@ use tower_http::trace::TraceLayer;
 use utoipa::OpenApi;
 use utoipa_swagger_ui::SwaggerUi;
 
-use crate::wire::analysis::AnalysisLimits;
+use crate::wire::convert::AnalysisLimits;
 use pool::SolverPool;
 use problem::Problem;
 
@@ -168,10 +168,8 @@ pub fn app(state: AppState) -> Router {
         .merge(SwaggerUi::new("/docs").url("/openapi.json", openapi::ApiDoc::openapi()))
         .fallback(|uri: axum::http::Uri| async move { Problem::not_found(uri.path()) })
         .method_not_allowed_fallback(|| async {
-            Problem::new(
-                axum::http::StatusCode::METHOD_NOT_ALLOWED,
-                "method-not-allowed",
-                "Method not allowed",
+            Problem::of(
+                crate::wire::diagnostics::ProblemType::MethodNotAllowed,
                 "this route does not accept that method",
             )
         });

@@ -12,27 +12,32 @@ use serde::{Deserialize, Serialize};
 use super::AppState;
 use super::extract::JsonBody;
 use super::pool::PoolError;
-use super::problem::{Problem, from_analysis};
+use super::problem::Problem;
 use crate::reference;
+use crate::run::{self, Deadline};
 use crate::wire::InputError;
-use crate::wire::analysis::{self, AnalysisRequest, AnalysisResponse};
-use crate::wire::atmosphere::{AtmosphereResponse, atmosphere};
-use crate::wire::estimate::{self, EstimateResponse};
-use crate::wire::vlm::{self, VlmRequest, VlmResponse};
+use crate::wire::atmosphere::AtmosphereResponse;
+use crate::wire::estimate::EstimateResponse;
+use crate::wire::request::AnalysisRequest;
+use crate::wire::response::AnalysisResponse;
+use crate::wire::vlm::{VlmRequest, VlmResponse};
 
 /// Runs `f` on the pool with the request's deadline; maps pool failures.
 async fn solve<T, F>(state: &AppState, f: F) -> Result<T, Problem>
 where
     T: Send + 'static,
-    F: FnOnce(Instant) -> Result<T, Problem> + Send + 'static,
+    F: FnOnce(Deadline) -> Result<T, Problem> + Send + 'static,
 {
-    let deadline = Instant::now() + Duration::from_secs_f64(state.config.deadline_s);
     let seconds = state.config.deadline_s;
+    let deadline = Deadline {
+        at: Instant::now() + Duration::from_secs_f64(seconds),
+        seconds,
+    };
     let result = state
         .pool
         .run(move || {
             // A job that waited in the queue past its deadline is not started.
-            if Instant::now() >= deadline {
+            if Instant::now() >= deadline.at {
                 return Err(Problem::deadline(seconds));
             }
             f(deadline)
@@ -71,14 +76,8 @@ pub async fn analyze(
     JsonBody(request): JsonBody<AnalysisRequest>,
 ) -> Result<Json<AnalysisResponse>, Problem> {
     let limits = state.config.analysis_limits();
-    let deadline_s = state.config.deadline_s;
     let response = solve(&state, move |deadline| {
-        let mut problem = request.to_problem(&limits).map_err(Problem::from)?;
-        if Instant::now() >= deadline {
-            return Err(Problem::deadline(deadline_s));
-        }
-        problem.options.deadline = Some(deadline);
-        let r = analysis::analyze(&problem).map_err(|e| from_analysis(e, deadline_s))?;
+        let (r, _) = run::analysis(&request, &limits, Some(deadline))?;
         metrics::histogram!("solver_iterations").record(r.solver.iterations as f64);
         Ok(r)
     })
@@ -105,9 +104,8 @@ pub async fn aero(
     JsonBody(request): JsonBody<VlmRequest>,
 ) -> Result<Json<VlmResponse>, Problem> {
     let limits = state.config.analysis_limits().geometry;
-    let response = solve(&state, move |_| {
-        let problem = request.to_problem(&limits).map_err(Problem::from)?;
-        vlm::analyze(&problem, &request).map_err(Problem::from)
+    let response = solve(&state, move |deadline| {
+        Ok(run::aero(&request, &limits, Some(deadline))?)
     })
     .await?;
     Ok(Json(response))
@@ -122,7 +120,7 @@ pub async fn aero(
         (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
         (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request, or no equilibrium (with diagnostics)", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Overloaded", body = Problem, content_type = "application/problem+json"),
         (status = 504, description = "Deadline exceeded", body = Problem, content_type = "application/problem+json"),
     )
@@ -132,8 +130,8 @@ pub async fn estimate(
     JsonBody(request): JsonBody<AnalysisRequest>,
 ) -> Result<Json<EstimateResponse>, Problem> {
     let limits = state.config.analysis_limits();
-    let response = solve(&state, move |_| {
-        estimate::estimate(&request, &limits).map_err(Problem::from)
+    let response = solve(&state, move |deadline| {
+        Ok(run::estimate(&request, &limits, Some(deadline))?)
     })
     .await?;
     Ok(Json(response))
@@ -171,7 +169,7 @@ pub async fn atmosphere_at(
             format!("expected a number of metres, got \"{raw}\""),
         ))
     })?;
-    atmosphere(value, "/altitude_m")
+    run::atmosphere(value, "/altitude_m")
         .map(Json)
         .map_err(Problem::from)
 }
@@ -188,6 +186,7 @@ pub async fn reference_example() -> Json<AnalysisRequest> {
 /// Health status.
 #[derive(Debug, Serialize, utoipa::ToSchema)]
 pub struct Health {
+    /// `ok` (alive), `ready`, `draining` (shutting down) or `saturated` (pool full).
     pub status: String,
 }
 

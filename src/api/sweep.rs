@@ -20,14 +20,14 @@ use super::AppState;
 use super::extract::JsonBody;
 use super::problem::Problem;
 use crate::sweep::{Slot, SweepJob, SweepSettings};
-use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResultDto};
+use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResult};
 
 pub const NDJSON: &str = "application/x-ndjson";
 
 /// What a finished point sends to the handler.
 enum Message {
     Line(Bytes),
-    Result(Box<SweepResultDto>),
+    Result(Box<SweepResult>),
 }
 
 /// A parametric sweep of a base request.
@@ -38,7 +38,7 @@ enum Message {
         (status = 200, description = "Every point, in input order (or one JSON line per point as it finishes, with `Accept: application/x-ndjson`); a failed point is an entry with `error`", body = SweepResponse,
             content(
                 (SweepResponse = "application/json"),
-                (SweepResultDto = "application/x-ndjson"),
+                (SweepResult = "application/x-ndjson"),
             )),
         (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),

@@ -8,8 +8,7 @@ use sailtrim_physics::geometry::avl::{AvlError, parse_avl};
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::parametric::{ParametricSail, TailParams, WingParams};
 use sailtrim_physics::geometry::{
-    Camber, Geometry, GeometryError, GeometryLimits, Location, ProfilePolar, Reference, Section,
-    SectionControl, Spacing, Surface,
+    self as physics, Camber, GeometryError, GeometryLimits, Location,
 };
 
 use super::{InputError, pointer_token};
@@ -20,14 +19,16 @@ use super::{InputError, pointer_token};
 /// Geometry axes (AVL's): x aft along the chord, y spanwise, z normal, metres.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct GeometryDto {
+pub struct Geometry {
+    /// The built-in parametric sail: a wing and an optional tail.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub parametric: Option<ParametricDto>,
+    pub parametric: Option<Parametric>,
+    /// Explicit lifting surfaces (with `reference`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub surfaces: Option<Vec<SurfaceDto>>,
+    pub surfaces: Option<Vec<Surface>>,
     /// Reference quantities for `surfaces` (the parametric sail and AVL files bring their own).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub reference: Option<ReferenceDto>,
+    pub reference: Option<Reference>,
     /// The text of an AVL 3.x geometry file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub avl: Option<String>,
@@ -36,10 +37,12 @@ pub struct GeometryDto {
 /// A wing (root at y = 0, the tether end; tip at y = span) and an optional tail.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct ParametricDto {
-    pub wing: WingDto,
+pub struct Parametric {
+    /// The wing.
+    pub wing: Wing,
+    /// The tail with its elevator (absent: a wing alone, which trims itself).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tail: Option<TailDto>,
+    pub tail: Option<Tail>,
 }
 
 fn default_wing_chordwise() -> usize {
@@ -63,9 +66,12 @@ fn one() -> f64 {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct WingDto {
+pub struct Wing {
+    /// Span from the root (y = 0, the tether end) to the tip, m.
     pub span_m: f64,
+    /// Chord at the root, m.
     pub root_chord_m: f64,
+    /// Chord at the tip, m (linear taper between).
     pub tip_chord_m: f64,
     /// Sweep of the quarter-chord line, degrees, positive tip aft.
     #[serde(default)]
@@ -76,18 +82,23 @@ pub struct WingDto {
     /// Tip incidence relative to the root, degrees.
     #[serde(default)]
     pub tip_twist_deg: f64,
+    /// Section profile drag polar (absent: no profile drag).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub profile_polar: Option<PolarDto>,
+    pub profile_polar: Option<Polar>,
+    /// Vortex-lattice panels along the chord (default 12; cosine spacing).
     #[serde(default = "default_wing_chordwise")]
     pub chordwise_panels: usize,
+    /// Vortex-lattice strips along the span (default 40; cosine spacing).
     #[serde(default = "default_wing_spanwise")]
     pub spanwise_panels: usize,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct TailDto {
+pub struct Tail {
+    /// Tail span, m.
     pub span_m: f64,
+    /// Tail chord, m (untapered).
     pub chord_m: f64,
     /// Wing-root leading edge to tail leading edge, along x, m.
     pub arm_m: f64,
@@ -97,14 +108,19 @@ pub struct TailDto {
     /// Offset of the tail plane along z, m.
     #[serde(default)]
     pub normal_offset_m: f64,
+    /// Elevator chord as a fraction of the tail chord, hinged ahead of the trailing edge (default 0.35); its control is named "elevator".
     #[serde(default = "default_elevator_fraction")]
     pub elevator_chord_fraction: f64,
+    /// NACA 4-digit designation of the tail's camber line; absent: flat plate.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub naca: Option<String>,
+    /// Section profile drag polar of the tail (absent: no profile drag).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub profile_polar: Option<PolarDto>,
+    pub profile_polar: Option<Polar>,
+    /// Vortex-lattice panels along the tail chord (default 8).
     #[serde(default = "default_tail_chordwise")]
     pub chordwise_panels: usize,
+    /// Vortex-lattice strips along the tail span (default 16).
     #[serde(default = "default_tail_spanwise")]
     pub spanwise_panels: usize,
 }
@@ -112,15 +128,17 @@ pub struct TailDto {
 /// Profile drag polar `cd = cd0 + cd2·cl²`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct PolarDto {
+pub struct Polar {
+    /// Profile drag coefficient at zero section lift.
     pub cd0: f64,
+    /// Profile drag growth with the square of the section lift coefficient (default 0).
     #[serde(default)]
     pub cd2: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
-pub enum SpacingDto {
+pub enum Spacing {
     Uniform,
     #[default]
     Cosine,
@@ -132,61 +150,82 @@ pub enum SpacingDto {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct SurfaceDto {
+pub struct Surface {
+    /// Name of the surface (as in an AVL file).
     pub name: String,
-    pub sections: Vec<SectionDto>,
+    /// Sections from one end of the surface to the other (at least 2), in order along the span.
+    pub sections: Vec<Section>,
+    /// Vortex-lattice panels along the chord.
     pub chordwise_panels: usize,
+    /// Distribution of the chordwise panels (default cosine).
     #[serde(default)]
-    pub chordwise_spacing: SpacingDto,
+    pub chordwise_spacing: Spacing,
+    /// Vortex-lattice strips across the whole surface, shared between its section intervals by span.
     pub spanwise_panels: usize,
+    /// Distribution of the spanwise strips within each interval (default cosine).
     #[serde(default)]
-    pub spanwise_spacing: SpacingDto,
+    pub spanwise_spacing: Spacing,
     /// Mirror a copy about y = value (AVL's YDUPLICATE).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mirror_y_m: Option<f64>,
+    /// Section profile drag polar of the surface (absent: no profile drag).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub profile_polar: Option<PolarDto>,
+    pub profile_polar: Option<Polar>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct SectionDto {
+pub struct Section {
+    /// Leading-edge point, geometry axes [x aft, y span, z normal], m.
     pub leading_edge_m: [f64; 3],
+    /// Chord, m (> 0).
     pub chord_m: f64,
+    /// Incidence about the spanwise axis, degrees, positive leading edge up (AVL's Ainc).
     #[serde(default)]
     pub twist_deg: f64,
+    /// NACA 4-digit designation of the camber line; absent: flat plate.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub naca: Option<String>,
+    /// Control surfaces hinged at this section (AVL's CONTROL lines), interpolated to the next section with the same control.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub controls: Vec<SectionControlDto>,
+    pub controls: Vec<SectionControl>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct SectionControlDto {
+pub struct SectionControl {
+    /// Control name; sections sharing a name form one control.
     pub name: String,
+    /// Hinge position as a fraction of the chord from the leading edge (AVL's Xhinge), in (0, 1).
     pub hinge_chord_fraction: f64,
+    /// Deflection of this surface per unit control deflection (default 1).
     #[serde(default = "one")]
     pub gain: f64,
+    /// Hinge axis direction, geometry axes (absent: along the hinge line between the sections).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hinge_axis: Option<[f64; 3]>,
+    /// Sign of the deflection on the mirrored copy (AVL's SgnDup, default 1).
     #[serde(default = "one")]
     pub duplicate_sign: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct ReferenceDto {
+pub struct Reference {
+    /// Reference area S of the coefficients, m².
     pub area_m2: f64,
+    /// Reference chord c (of Cm and q̂), m.
     pub chord_m: f64,
+    /// Reference span b (of Cl, Cn, p̂ and r̂), m.
     pub span_m: f64,
+    /// Moment reference point, geometry axes, m.
     pub point_m: [f64; 3],
 }
 
 /// A converted geometry and the Mach number an AVL file may have brought.
 #[derive(Debug, Clone)]
 pub struct ConvertedGeometry {
-    pub geometry: Geometry,
+    pub geometry: physics::Geometry,
     pub avl_mach: Option<f64>,
 }
 
@@ -197,23 +236,23 @@ fn camber(naca: &Option<String>, pointer: String) -> Result<Camber, InputError> 
     }
 }
 
-fn polar(p: &Option<PolarDto>) -> Option<ProfilePolar> {
-    p.map(|p| ProfilePolar {
+fn polar(p: &Option<Polar>) -> Option<physics::ProfilePolar> {
+    p.map(|p| physics::ProfilePolar {
         cd0: p.cd0,
         cd2: p.cd2,
     })
 }
 
-fn spacing(s: SpacingDto) -> Spacing {
+fn spacing(s: Spacing) -> physics::Spacing {
     match s {
-        SpacingDto::Uniform => Spacing::Uniform,
-        SpacingDto::Cosine => Spacing::Cosine,
-        SpacingDto::Sine => Spacing::Sine,
-        SpacingDto::NegativeSine => Spacing::NegativeSine,
+        Spacing::Uniform => physics::Spacing::Uniform,
+        Spacing::Cosine => physics::Spacing::Cosine,
+        Spacing::Sine => physics::Spacing::Sine,
+        Spacing::NegativeSine => physics::Spacing::NegativeSine,
     }
 }
 
-impl GeometryDto {
+impl Geometry {
     /// Converts and validates; `base` is the JSON pointer of this object.
     pub fn to_geometry(&self, base: &str) -> Result<ConvertedGeometry, InputError> {
         let given = [
@@ -244,6 +283,11 @@ impl GeometryDto {
                 avl_mach: Some(file.mach),
             });
         }
+        self.explicit_surfaces(base)
+    }
+
+    /// The `surfaces` form, with its `reference`.
+    fn explicit_surfaces(&self, base: &str) -> Result<ConvertedGeometry, InputError> {
         let surfaces = self.surfaces.as_deref().unwrap_or_default();
         let reference = self.reference.ok_or_else(|| {
             InputError::field(
@@ -256,7 +300,7 @@ impl GeometryDto {
             let mut sections = Vec::with_capacity(s.sections.len());
             for (k, sec) in s.sections.iter().enumerate() {
                 let at = format!("{base}/surfaces/{i}/sections/{k}");
-                sections.push(Section {
+                sections.push(physics::Section {
                     leading_edge_m: Vec3::from(sec.leading_edge_m),
                     chord_m: sec.chord_m,
                     twist_rad: sec.twist_deg.to_radians(),
@@ -264,7 +308,7 @@ impl GeometryDto {
                     controls: sec
                         .controls
                         .iter()
-                        .map(|c| SectionControl {
+                        .map(|c| physics::SectionControl {
                             name: c.name.clone(),
                             hinge_chord_fraction: c.hinge_chord_fraction,
                             gain: c.gain,
@@ -274,7 +318,7 @@ impl GeometryDto {
                         .collect(),
                 });
             }
-            out.push(Surface {
+            out.push(physics::Surface {
                 name: s.name.clone(),
                 sections,
                 chordwise_panels: s.chordwise_panels,
@@ -286,9 +330,9 @@ impl GeometryDto {
             });
         }
         Ok(ConvertedGeometry {
-            geometry: Geometry {
+            geometry: physics::Geometry {
                 surfaces: out,
-                reference: Reference {
+                reference: physics::Reference {
                     area_m2: reference.area_m2,
                     chord_m: reference.chord_m,
                     span_m: reference.span_m,
@@ -306,20 +350,24 @@ impl GeometryDto {
         limits: &GeometryLimits,
     ) -> Result<(Lattice, Option<f64>), InputError> {
         let converted = self.to_geometry(base)?;
-        let lattice = Lattice::new(&converted.geometry, limits).map_err(|e| {
-            if self.parametric.is_some() {
-                parametric_error(&e, &format!("{base}/parametric"))
-            } else if self.avl.is_some() {
-                InputError::field(format!("{base}/avl"), e.to_string())
-            } else {
-                geometry_error(&e, base)
-            }
-        })?;
+        let lattice =
+            Lattice::new(&converted.geometry, limits).map_err(|e| self.lattice_error(&e, base))?;
         Ok((lattice, converted.avl_mach))
+    }
+
+    /// Where a failure to mesh this geometry lies, `base` being its pointer.
+    pub fn lattice_error(&self, e: &GeometryError, base: &str) -> InputError {
+        if self.parametric.is_some() {
+            parametric_error(e, &format!("{base}/parametric"))
+        } else if self.avl.is_some() {
+            InputError::field(format!("{base}/avl"), e.to_string())
+        } else {
+            geometry_error(e, base)
+        }
     }
 }
 
-impl ParametricDto {
+impl Parametric {
     fn to_params(&self, base: &str) -> Result<ParametricSail, InputError> {
         let w = &self.wing;
         let wing = WingParams {

@@ -1,14 +1,20 @@
-//! The wire format: JSON request and response types (DTOs) and the one
-//! conversion layer between them and the validated physics types.
+//! The wire format: JSON request and response types and the one
+//! conversion layer between them and the validated physics types. Nothing
+//! here computes physics: a request is converted ([`convert`]), analysed by
+//! the physics crate, and its answer mapped ([`response`]).
 //!
 //! Angles are degrees on the wire and radians inside; every field name carries
 //! its unit. Every rejection names the offending field by JSON pointer
 //! (RFC 6901) and says what was expected.
 
-pub mod analysis;
 pub mod atmosphere;
+pub mod convert;
+pub mod diagnostics;
 pub mod estimate;
+pub mod finite;
 pub mod geometry;
+pub mod request;
+pub mod response;
 pub mod sweep;
 pub mod table;
 pub mod vlm;

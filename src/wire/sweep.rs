@@ -10,8 +10,10 @@
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
-use super::analysis::{AnalysisError, AnalysisRequest, AnalysisResponse};
+use super::diagnostics::Failure;
 use super::estimate::EstimateResponse;
+use super::request::AnalysisRequest;
+use super::response::AnalysisResponse;
 use super::{FieldError, InputError, from_value};
 
 /// A parametric study: `base` varied over `candidates` × `grid`.
@@ -23,10 +25,10 @@ pub struct SweepRequest {
     pub base: Value,
     /// Explicit candidates, each a set of JSON pointers into `base` with their values.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub candidates: Vec<CandidateDto>,
+    pub candidates: Vec<Candidate>,
     /// Grid axes: every combination of their values (last axis fastest), for each candidate.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub grid: Vec<GridAxisDto>,
+    pub grid: Vec<GridAxis>,
     /// What each point reports.
     #[serde(default)]
     pub output: SweepOutput,
@@ -38,7 +40,7 @@ pub struct SweepRequest {
 /// One candidate: the values it sets.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct CandidateDto {
+pub struct Candidate {
     /// A name for the candidate in the results (default: its position).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
@@ -50,7 +52,7 @@ pub struct CandidateDto {
 /// One axis of the grid.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
-pub struct GridAxisDto {
+pub struct GridAxis {
     /// JSON pointer into the request, e.g. `/control/value` or `/sail/mass_kg`.
     pub pointer: String,
     /// The values the axis takes, in order.
@@ -101,13 +103,39 @@ impl SweepRequest {
 
     /// As [`Self::plan`], listing only shard `I` of `N`: a contiguous block
     /// of the points (continuation along the control still works), indices kept.
-    pub fn plan_shard<'a>(
-        &'a self,
+    pub fn plan_shard(
+        &self,
         max_points: usize,
         shard: Option<(usize, usize)>,
     ) -> Result<SweepPlan, InputError> {
-        if let Err(InputError::Invalid(errors)) = from_value::<AnalysisRequest>(self.base.clone()) {
-            return Err(InputError::Invalid(
+        self.check_base()?;
+        // Sizes first: they are cheap, and they bound the work that follows.
+        self.check_sizes()?;
+        let (cells, total) = self.count(max_points)?;
+        self.check_fields()?;
+        let range = shard_range(total, shard)?;
+        Ok(SweepPlan {
+            base: self.base.clone(),
+            labels: self
+                .candidates
+                .iter()
+                .enumerate()
+                .map(|(i, c)| c.label.clone().unwrap_or_else(|| i.to_string()))
+                .collect(),
+            points: range.map(|index| self.point(index, cells)).collect(),
+            output: self.output,
+            estimate: self.estimate,
+            along_control: self
+                .grid
+                .last()
+                .is_some_and(|a| a.pointer == "/control/value"),
+        })
+    }
+
+    /// The base must be a valid request on its own; its errors point under `/base`.
+    fn check_base(&self) -> Result<(), InputError> {
+        match from_value::<AnalysisRequest>(self.base.clone()) {
+            Err(InputError::Invalid(errors)) => Err(InputError::Invalid(
                 errors
                     .into_iter()
                     .map(|e| FieldError {
@@ -115,9 +143,13 @@ impl SweepRequest {
                         message: e.message,
                     })
                     .collect(),
-            ));
+            )),
+            _ => Ok(()),
         }
-        // Sizes first: they are cheap, and they bound the work that follows.
+    }
+
+    /// No empty axis, no candidate that sets nothing.
+    fn check_sizes(&self) -> Result<(), InputError> {
         let mut errors = Vec::new();
         for (i, axis) in self.grid.iter().enumerate() {
             if axis.values.is_empty() {
@@ -135,27 +167,31 @@ impl SweepRequest {
                 });
             }
         }
-        if !errors.is_empty() {
-            return Err(InputError::Invalid(errors));
-        }
+        invalid_if_any(errors)
+    }
+
+    /// The grid cells and all the points (cells × candidates), within `1..=max_points`.
+    fn count(&self, max_points: usize) -> Result<(usize, usize), InputError> {
         let cells = self
             .grid
             .iter()
             .try_fold(1usize, |n, a| n.checked_mul(a.values.len()));
         let total = cells.and_then(|n| n.checked_mul(self.candidates.len().max(1)));
-        let total = match total {
-            Some(n) if (1..=max_points).contains(&n) => n,
-            _ => {
-                return Err(InputError::field(
-                    "",
-                    format!(
-                        "a sweep has 1–{max_points} points (candidates × grid values); this one has {}",
-                        total.map_or("more than 2^64".to_string(), |n| n.to_string())
-                    ),
-                ));
-            }
-        };
-        let cells = cells.unwrap_or(1);
+        match (cells, total) {
+            (Some(cells), Some(n)) if (1..=max_points).contains(&n) => Ok((cells, n)),
+            _ => Err(InputError::field(
+                "",
+                format!(
+                    "a sweep has 1–{max_points} points (candidates × grid values); this one has {}",
+                    total.map_or("more than 2^64".to_string(), |n| n.to_string())
+                ),
+            )),
+        }
+    }
+
+    /// Every field an axis or a candidate sets can be set, and none is set twice.
+    fn check_fields<'a>(&'a self) -> Result<(), InputError> {
+        let mut errors = Vec::new();
         // Each distinct field is checked once (a probe parses the whole base).
         let mut checked: Vec<(&str, Result<(), String>)> = Vec::new();
         let mut check = |pointer: &'a str, probe: Option<&Value>| -> Result<(), String> {
@@ -207,65 +243,62 @@ impl SweepRequest {
                 break;
             }
         }
-        if !errors.is_empty() {
-            return Err(InputError::Invalid(errors));
+        invalid_if_any(errors)
+    }
+
+    /// Point `index`: its candidate's values and its grid cell's (row-major:
+    /// the last axis varies fastest).
+    fn point(&self, index: usize, cells: usize) -> PlannedPoint {
+        let (c, cell) = (index / cells, index % cells);
+        let candidate = (!self.candidates.is_empty()).then_some(c);
+        let mut coordinates = Map::new();
+        if let Some(c) = candidate {
+            for (p, v) in &self.candidates[c].set {
+                coordinates.insert(p.clone(), v.clone());
+            }
         }
-        let range = match shard {
-            None => 0..total,
-            Some((index, count)) if count > 0 && index < count => {
-                // In u128: index × total cannot overflow there.
-                let at = |k: usize| (k as u128 * total as u128 / count as u128) as usize;
-                at(index)..at(index + 1)
-            }
-            Some((index, count)) => {
-                return Err(InputError::field(
-                    "--shard",
-                    format!("expected I/N with 0 ≤ I < N, got {index}/{count}"),
-                ));
-            }
-        };
-        let mut points = Vec::with_capacity(range.len());
-        for index in range {
-            let (c, cell) = (index / cells, index % cells);
-            let candidate = (!self.candidates.is_empty()).then_some(c);
-            let mut coordinates = Map::new();
-            if let Some(c) = candidate {
-                for (p, v) in &self.candidates[c].set {
-                    coordinates.insert(p.clone(), v.clone());
-                }
-            }
-            // Row-major: the last axis varies fastest.
-            let mut rest = cell;
-            let mut picks = vec![0; self.grid.len()];
-            for (k, axis) in self.grid.iter().enumerate().rev() {
-                picks[k] = rest % axis.values.len();
-                rest /= axis.values.len();
-            }
-            for (axis, &k) in self.grid.iter().zip(&picks) {
-                coordinates.insert(axis.pointer.clone(), axis.values[k].clone());
-            }
-            points.push(PlannedPoint {
-                index,
-                candidate,
-                coordinates,
-            });
+        let mut rest = cell;
+        let mut picks = vec![0; self.grid.len()];
+        for (k, axis) in self.grid.iter().enumerate().rev() {
+            picks[k] = rest % axis.values.len();
+            rest /= axis.values.len();
         }
-        Ok(SweepPlan {
-            base: self.base.clone(),
-            labels: self
-                .candidates
-                .iter()
-                .enumerate()
-                .map(|(i, c)| c.label.clone().unwrap_or_else(|| i.to_string()))
-                .collect(),
-            points,
-            output: self.output,
-            estimate: self.estimate,
-            along_control: self
-                .grid
-                .last()
-                .is_some_and(|a| a.pointer == "/control/value"),
-        })
+        for (axis, &k) in self.grid.iter().zip(&picks) {
+            coordinates.insert(axis.pointer.clone(), axis.values[k].clone());
+        }
+        PlannedPoint {
+            index,
+            candidate,
+            coordinates,
+        }
+    }
+}
+
+fn invalid_if_any(errors: Vec<FieldError>) -> Result<(), InputError> {
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(InputError::Invalid(errors))
+    }
+}
+
+/// The points of shard `I` of `N`: a contiguous block (continuation along the
+/// control still works), indices kept.
+fn shard_range(
+    total: usize,
+    shard: Option<(usize, usize)>,
+) -> Result<std::ops::Range<usize>, InputError> {
+    match shard {
+        None => Ok(0..total),
+        Some((index, count)) if count > 0 && index < count => {
+            // In u128: index × total cannot overflow there.
+            let at = |k: usize| (k as u128 * total as u128 / count as u128) as usize;
+            Ok(at(index)..at(index + 1))
+        }
+        Some((index, count)) => Err(InputError::field(
+            "--shard",
+            format!("expected I/N with 0 ≤ I < N, got {index}/{count}"),
+        )),
     }
 }
 
@@ -328,121 +361,68 @@ fn set(doc: &mut Value, pointer: &str, value: Value) {
     }
 }
 
-/// A point that produced no analysis: a problem-details object without the
-/// HTTP status (the sweep itself succeeded).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
-pub struct PointErrorDto {
-    /// `/problems/invalid-request`, `/problems/malformed-json`, `/problems/no-equilibrium`,
-    /// `/problems/deadline-exceeded`, `/problems/shutting-down` or `/problems/internal`.
-    #[serde(rename = "type")]
-    pub kind: String,
-    pub title: String,
-    pub detail: String,
-    /// For an invalid point: each offending field by JSON pointer into the point's request.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub errors: Vec<FieldError>,
-    /// For a point with no equilibrium: the solver's diagnostics.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    #[schema(value_type = Option<Object>)]
-    pub diagnostics: Option<Map<String, Value>>,
-}
-
-impl PointErrorDto {
-    pub fn from_input(e: InputError) -> PointErrorDto {
-        match e {
-            InputError::Malformed(m) => PointErrorDto {
-                kind: "/problems/malformed-json".into(),
-                title: "Malformed JSON".into(),
-                detail: m,
-                errors: Vec::new(),
-                diagnostics: None,
-            },
-            InputError::Invalid(errors) => PointErrorDto {
-                kind: "/problems/invalid-request".into(),
-                title: "Invalid request".into(),
-                detail: super::InputError::Invalid(errors.clone()).to_string(),
-                errors,
-                diagnostics: None,
-            },
-        }
-    }
-
-    pub fn from_analysis(e: AnalysisError) -> PointErrorDto {
-        match e {
-            AnalysisError::Input(i) => PointErrorDto::from_input(i),
-            AnalysisError::NoEquilibrium {
-                message,
-                diagnostics,
-            } => PointErrorDto {
-                kind: "/problems/no-equilibrium".into(),
-                title: "No equilibrium".into(),
-                detail: message,
-                errors: Vec::new(),
-                diagnostics: Some(diagnostics),
-            },
-            AnalysisError::Deadline => PointErrorDto::deadline(),
-        }
-    }
-
-    pub fn shutting_down() -> PointErrorDto {
-        PointErrorDto {
-            kind: "/problems/shutting-down".into(),
-            title: "Shutting down".into(),
-            detail: "the service began shutting down before this point started; retry it".into(),
-            errors: Vec::new(),
-            diagnostics: None,
-        }
-    }
-
-    pub fn deadline() -> PointErrorDto {
-        PointErrorDto {
-            kind: "/problems/deadline-exceeded".into(),
-            title: "Deadline exceeded".into(),
-            detail: "the point did not finish within the service's deadline".into(),
-            errors: Vec::new(),
-            diagnostics: None,
-        }
-    }
-}
-
 /// The headline numbers of one point (the CSV's columns).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[allow(non_snake_case)]
-pub struct PointSummaryDto {
+pub struct PointSummary {
+    /// Lattice angle of attack at the trim, degrees (`trim.alpha_deg`).
     pub alpha_deg: f64,
+    /// Elevator deflection at the trim, degrees (`trim.elevator_deg`).
     pub elevator_deg: f64,
+    /// Lift coefficient at the trim (`trim.CL`).
     pub CL: f64,
+    /// Drag coefficient at the trim (`trim.CD`).
     pub CD: f64,
+    /// Roll of the span out of the vertical, degrees (`trim.theta_x_deg`).
     pub theta_x_deg: f64,
+    /// Tether pull on the balloon across the wind, N (`guidance.cross_wind_force_n`).
     pub cross_wind_force_n: f64,
+    /// Tether tension at the balloon, N (`guidance.tether_tension_n`).
     pub tether_tension_n: f64,
+    /// Balloon velocity relative to its air across the wind, m/s (`drift.cross_wind_mps`).
     pub cross_wind_drift_mps: f64,
+    /// Balloon velocity relative to its air along the wind, m/s (`drift.along_wind_mps`).
     pub along_wind_drift_mps: f64,
+    /// Full-model static margin, reference chords (`stability.static_margin`).
     pub static_margin: f64,
+    /// Tether-corrected closed-form static margin (`stability.closed_form_static_margin`).
     pub closed_form_static_margin: f64,
+    /// Statically stable in all three axes (`stability.stable`).
     pub stable: bool,
-    /// Spanwise distances from the tether point to the centres of mass and lift, m.
+    /// Spanwise distance from the tether point to the centre of mass, m.
     pub mass_arm_m: f64,
+    /// Spanwise distance from the tether point to the centre of lift, m.
     pub lift_arm_m: f64,
+    /// Geometric altitude of the sail's centre of mass, m.
     pub sail_altitude_m: f64,
+    /// Geometric altitude of the balloon, m.
     pub balloon_altitude_m: f64,
+    /// Dynamic pressure at the sail, Pa.
     pub dynamic_pressure_pa: f64,
+    /// Sail speed relative to its air, m/s.
     pub airspeed_mps: f64,
+    /// Largest section cl (VLM) or CL (derivative model).
     pub max_section_cl: f64,
+    /// The area the coefficients refer to, m².
     pub reference_area_m2: f64,
+    /// |CL| above `cl_max`.
     pub stall: bool,
+    /// A strip's |cl| above `section_cl_max`.
     pub section_stall: bool,
+    /// |δe| beyond the elevator limit.
     pub elevator_saturated: bool,
+    /// An altitude outside the wind table.
     pub outside_wind_table: bool,
+    /// Newton iterations of the final solve.
     pub iterations: usize,
     /// Control mode `max_cross_wind_drift`: the constraint that binds at the optimum.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub binding_constraint: Option<String>,
+    pub binding_constraint: Option<super::response::BindingConstraint>,
 }
 
-impl PointSummaryDto {
-    pub fn of(r: &AnalysisResponse) -> PointSummaryDto {
-        PointSummaryDto {
+impl PointSummary {
+    pub fn of(r: &AnalysisResponse) -> PointSummary {
+        PointSummary {
             alpha_deg: r.trim.alpha_deg,
             elevator_deg: r.trim.elevator_deg,
             CL: r.trim.CL,
@@ -468,14 +448,14 @@ impl PointSummaryDto {
             elevator_saturated: r.flags.elevator_saturated,
             outside_wind_table: r.flags.outside_wind_table,
             iterations: r.solver.iterations,
-            binding_constraint: r.optimum.as_ref().map(|o| o.binding_constraint.clone()),
+            binding_constraint: r.optimum.as_ref().map(|o| o.binding_constraint),
         }
     }
 }
 
 /// One point of a sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
-pub struct SweepResultDto {
+pub struct SweepResult {
     /// Position in input order (candidates outermost, the last grid axis fastest).
     pub index: usize,
     /// The candidate's label, when the sweep has candidates.
@@ -489,22 +469,26 @@ pub struct SweepResultDto {
     pub result: Option<AnalysisResponse>,
     /// The headline numbers (`output: summary`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub summary: Option<PointSummaryDto>,
+    pub summary: Option<PointSummary>,
     /// The closed-form estimate (`estimate: true`; absent when it has no answer).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub estimate: Option<EstimateResponse>,
     /// Why this point has no analysis.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub error: Option<PointErrorDto>,
+    pub error: Option<Failure>,
 }
 
 /// A whole sweep, in input order (the answer without streaming).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct SweepResponse {
+    /// Points in the sweep.
     pub points: usize,
+    /// Points with an analysis.
     pub succeeded: usize,
+    /// Points with an `error` entry.
     pub failed: usize,
     /// Wall time of the sweep, s.
     pub elapsed_s: f64,
-    pub results: Vec<SweepResultDto>,
+    /// One entry per point, in input order.
+    pub results: Vec<SweepResult>,
 }

@@ -6,7 +6,7 @@
 
 use serde_json::{Map, Value};
 
-use super::sweep::{PointSummaryDto, SweepPlan, SweepResultDto};
+use super::sweep::{PointSummary, SweepPlan, SweepResult};
 
 /// The closed-form columns (`estimate: true`).
 const ESTIMATE_COLUMNS: [&str; 4] = [
@@ -52,7 +52,7 @@ impl Columns {
         h
     }
 
-    pub fn row(&self, r: &SweepResultDto) -> Vec<String> {
+    pub fn row(&self, r: &SweepResult) -> Vec<String> {
         let mut row = vec![r.index.to_string(), r.candidate.clone().unwrap_or_default()];
         row.extend(
             self.coordinates
@@ -63,7 +63,7 @@ impl Columns {
         let summary = r
             .summary
             .clone()
-            .or_else(|| r.result.as_ref().map(PointSummaryDto::of));
+            .or_else(|| r.result.as_ref().map(PointSummary::of));
         let values = summary
             .and_then(|s| match serde_json::to_value(s) {
                 Ok(Value::Object(m)) => Some(m),
@@ -85,7 +85,7 @@ impl Columns {
                 e.map(|e| e.maximum.cross_wind_drift_mps.to_string())
                     .unwrap_or_default(),
             );
-            row.push(e.map(|e| e.binding_limit.clone()).unwrap_or_default());
+            row.push(e.map(|e| name_of(&e.binding_limit)).unwrap_or_default());
             row.push(
                 e.and_then(|e| e.at_requested_cl.as_ref())
                     .map(|t| t.cross_wind_drift_mps.to_string())
@@ -106,9 +106,17 @@ impl Columns {
     }
 }
 
+/// The wire name of a unit enum variant (its JSON string).
+fn name_of<T: serde::Serialize>(v: &T) -> String {
+    match serde_json::to_value(v) {
+        Ok(Value::String(s)) => s,
+        _ => String::new(),
+    }
+}
+
 /// The summary's field names, in their declared order.
 fn summary_keys() -> Vec<String> {
-    let probe = PointSummaryDto {
+    let probe = PointSummary {
         alpha_deg: 0.0,
         elevator_deg: 0.0,
         CL: 0.0,
@@ -134,7 +142,7 @@ fn summary_keys() -> Vec<String> {
         elevator_saturated: false,
         outside_wind_table: false,
         iterations: 0,
-        binding_constraint: Some(String::new()),
+        binding_constraint: Some(super::response::BindingConstraint::None),
     };
     match serde_json::to_value(probe) {
         Ok(Value::Object(m)) => m.keys().cloned().collect(),
@@ -160,7 +168,7 @@ pub struct Table {
 }
 
 impl Table {
-    pub fn new(columns: &Columns, results: &[SweepResultDto]) -> Table {
+    pub fn new(columns: &Columns, results: &[SweepResult]) -> Table {
         Table {
             header: columns.header(),
             rows: results.iter().map(|r| columns.row(r)).collect(),

@@ -56,20 +56,12 @@ pub enum BalloonError {
 
 /// `value` if it is finite and `> 0`, else [`BalloonError::NotPositiveFinite`] naming `name`.
 pub fn check_positive_finite(name: &'static str, value: f64) -> Result<f64, BalloonError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(BalloonError::NotPositiveFinite { name, value })
-    }
+    crate::check::positive(value).map_err(|_| BalloonError::NotPositiveFinite { name, value })
 }
 
 /// `value` if it is finite, else [`BalloonError::NotFinite`] naming `name`.
 pub fn check_finite(name: &'static str, value: f64) -> Result<f64, BalloonError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(BalloonError::NotFinite { name, value })
-    }
+    crate::check::finite(value).map_err(|_| BalloonError::NotFinite { name, value })
 }
 
 /// A super-pressure balloon (`physics.md` §4): point mass, constant volume, spherical drag.

@@ -68,6 +68,8 @@
 use std::f64::consts::FRAC_PI_4;
 
 use crate::balloon::{Balloon, BalloonError};
+use crate::check;
+use crate::geometry::mesh::Lattice;
 
 /// Why a closed form refused to give a number.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
@@ -124,19 +126,11 @@ pub enum ClosedFormError {
 }
 
 fn positive_finite(name: &'static str, value: f64) -> Result<f64, ClosedFormError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(ClosedFormError::NotPositiveFinite { name, value })
-    }
+    check::positive(value).map_err(|_| ClosedFormError::NotPositiveFinite { name, value })
 }
 
 fn finite(name: &'static str, value: f64) -> Result<f64, ClosedFormError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ClosedFormError::NotFinite { name, value })
-    }
+    check::finite(value).map_err(|_| ClosedFormError::NotFinite { name, value })
 }
 
 /// The 2-D trim of a tethered sail at a given lift (front view of the module docs).
@@ -421,4 +415,39 @@ pub fn drift_from_guidance_mps(
             crate::vector::Vec2::new(0.0, guidance_force_n),
         )
         .y)
+}
+
+/// Classical planform estimate of the neutral point and lift slope (no
+/// lattice solve): each surface lifts with Helmbold's slope for its own
+/// aspect ratio, `a = 2π·A/(2 + √(A² + 4))`, at the area-weighted quarter
+/// chord of its strips; surfaces after the first sit in the first one's
+/// downwash, `dε/dα = 2·a₁/(π·A₁)`. Returns (x_np in geometry axes, m;
+/// CL_α per rad on the lattice's reference area).
+pub fn planform_neutral_point(lattice: &Lattice) -> (f64, f64) {
+    let helmbold = |ar: f64| 2.0 * std::f64::consts::PI * ar / (2.0 + (ar * ar + 4.0).sqrt());
+    let area_ref = lattice.reference.area_m2;
+    let mut downwash = 0.0;
+    let (mut num, mut den) = (0.0, 0.0);
+    for (k, surface) in lattice.surfaces.iter().enumerate() {
+        let strips =
+            &lattice.strips[surface.first_strip..surface.first_strip + surface.strip_count];
+        let area: f64 = strips.iter().map(|s| s.area_m2).sum();
+        let span: f64 = strips.iter().map(|s| s.width_m).sum();
+        if area <= 0.0 {
+            continue;
+        }
+        let x_ac = strips
+            .iter()
+            .map(|s| s.area_m2 * s.quarter_chord_m().x)
+            .sum::<f64>()
+            / area;
+        let a = helmbold(span * span / area);
+        let effectiveness = if k == 0 { 1.0 } else { 1.0 - downwash };
+        if k == 0 {
+            downwash = 2.0 * a / (std::f64::consts::PI * span * span / area);
+        }
+        num += a * area * effectiveness * x_ac;
+        den += a * area * effectiveness;
+    }
+    (num / den, den / area_ref)
 }

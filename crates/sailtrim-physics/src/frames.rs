@@ -59,6 +59,48 @@ pub fn horizontal(v: Vec3) -> Vec2 {
     Vec2::new(v.x, v.y)
 }
 
+/// The O frame's horizontal axes (east, north): x̂ along the wind at the
+/// balloon (east in a calm), ẑ across it, to the right looking downwind;
+/// ŷ is up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OFrame {
+    pub x: Vec2,
+    pub z: Vec2,
+}
+
+impl OFrame {
+    /// The frame of a wind `wind_at_balloon_mps` (east, north).
+    pub fn of_wind(wind_at_balloon_mps: Vec2) -> OFrame {
+        let w = wind_at_balloon_mps;
+        let speed = w.x.hypot(w.y);
+        let x = if speed > 1e-9 {
+            Vec2::new(w.x / speed, w.y / speed)
+        } else {
+            Vec2::new(1.0, 0.0)
+        };
+        OFrame {
+            x,
+            z: Vec2::new(x.y, -x.x),
+        }
+    }
+
+    /// Component of a horizontal vector along the wind.
+    pub fn along(&self, v: Vec2) -> f64 {
+        v.x * self.x.x + v.y * self.x.y
+    }
+
+    /// Component of a horizontal vector across the wind (O frame z).
+    pub fn across(&self, v: Vec2) -> f64 {
+        v.x * self.z.x + v.y * self.z.y
+    }
+
+    /// An east–north–up vector in O components `[along, up, across]`.
+    pub fn from_enu(&self, v: Vec3) -> Vec3 {
+        let h = horizontal(v);
+        Vec3::new(self.along(h), v.z, self.across(h))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -82,6 +124,19 @@ mod tests {
         let ours = attitude(r, p, y);
         let theirs = Rotation::from_euler_angles(r, p, y);
         assert!((ours.matrix() - theirs.matrix()).abs().max() < 1e-15);
+    }
+
+    #[test]
+    fn the_o_frame_of_a_west_wind_has_its_cross_wind_axis_to_the_south() {
+        let o = OFrame::of_wind(Vec2::new(10.0, 0.0));
+        assert_eq!(o.z, Vec2::new(0.0, -1.0));
+        assert_eq!(
+            o.from_enu(Vec3::new(2.0, -3.0, 1.0)),
+            Vec3::new(2.0, 1.0, 3.0)
+        );
+        // x̂ × ŷ = ẑ with ŷ up: the frame is right-handed.
+        let (x, z) = (Vec3::new(o.x.x, o.x.y, 0.0), Vec3::new(o.z.x, o.z.y, 0.0));
+        assert_eq!(x.cross(&Vec3::z()), z);
     }
 
     #[test]

@@ -6,8 +6,10 @@
 //! serialisation: inputs are validated domain values, outputs plain structs,
 //! errors typed enums. SI units throughout, angles in radians.
 
+pub mod analysis;
 pub mod atmosphere;
 pub mod balloon;
+pub mod check;
 pub mod closed_form;
 pub mod equilibrium;
 pub mod frames;

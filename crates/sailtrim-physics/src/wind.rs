@@ -15,6 +15,35 @@ pub struct WindRow {
     pub north_mps: f64,
 }
 
+impl WindRow {
+    /// A row from a speed and the meteorological direction the wind blows
+    /// **from**, degrees clockwise from north (a forecast's or a sounding's
+    /// convention): a west wind (270°) blows towards the east,
+    /// `east = −speed·sin(dir)`, `north = −speed·cos(dir)`. Multiples of 90°
+    /// give exact components (no 1e-16 crumbs from `sin(π)`).
+    pub fn from_speed_direction(altitude_m: f64, speed_mps: f64, direction_deg: f64) -> WindRow {
+        let (s, c) = sin_cos_deg(direction_deg);
+        WindRow {
+            altitude_m,
+            // + 0.0: a zero component is +0, not −0 (atan2 tells them apart).
+            east_mps: -speed_mps * s + 0.0,
+            north_mps: -speed_mps * c + 0.0,
+        }
+    }
+}
+
+/// `(sin, cos)` of an angle in degrees, exact at multiples of 90°.
+fn sin_cos_deg(deg: f64) -> (f64, f64) {
+    let r = deg.rem_euclid(360.0);
+    match r {
+        0.0 => (0.0, 1.0),
+        90.0 => (1.0, 0.0),
+        180.0 => (0.0, -1.0),
+        270.0 => (-1.0, 0.0),
+        _ => r.to_radians().sin_cos(),
+    }
+}
+
 /// A validated wind table, rows in strictly increasing altitude.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WindProfile {
@@ -34,6 +63,31 @@ pub enum WindError {
         "row {row}: altitudes must increase strictly ({altitude_m} m does not exceed the row before)"
     )]
     NotIncreasing { row: usize, altitude_m: f64 },
+    #[error(
+        "row {row}: the altitude must be within the atmosphere, −1 000 to 86 000 m, got {altitude_m} m"
+    )]
+    OutsideAtmosphere { row: usize, altitude_m: f64 },
+    #[error("row {row}: a wind of {speed_mps} m/s (above {MAX_WIND_MPS} m/s) is not physical")]
+    TooStrong { row: usize, speed_mps: f64 },
+}
+
+/// Strongest wind a row may give, m/s.
+pub const MAX_WIND_MPS: f64 = 300.0;
+/// Altitudes a row may give, m (a little below sea level for tables that start there).
+pub const ALTITUDE_RANGE_M: std::ops::RangeInclusive<f64> = -1000.0..=86_000.0;
+
+impl WindError {
+    /// The row the error is about, and its field (empty: the whole row); `None`: the table.
+    pub fn row(&self) -> Option<(usize, &'static str)> {
+        match self {
+            WindError::TooFewRows { .. } | WindError::TooManyRows { .. } => None,
+            WindError::NotFinite { row, field } => Some((*row, field)),
+            WindError::NotIncreasing { row, .. } | WindError::OutsideAtmosphere { row, .. } => {
+                Some((*row, "altitude_m"))
+            }
+            WindError::TooStrong { row, .. } => Some((*row, "")),
+        }
+    }
 }
 
 /// Wind at one altitude.
@@ -74,6 +128,16 @@ impl WindProfile {
                     row: i,
                     altitude_m: r.altitude_m,
                 });
+            }
+            if !ALTITUDE_RANGE_M.contains(&r.altitude_m) {
+                return Err(WindError::OutsideAtmosphere {
+                    row: i,
+                    altitude_m: r.altitude_m,
+                });
+            }
+            let speed_mps = r.east_mps.hypot(r.north_mps);
+            if speed_mps > MAX_WIND_MPS {
+                return Err(WindError::TooStrong { row: i, speed_mps });
             }
         }
         Ok(WindProfile { rows })
@@ -170,6 +234,18 @@ mod tests {
         let w = shear().at(40_000.0);
         assert_eq!(w.velocity_mps, Vec2::new(30.0, -3.0));
         assert!(!w.in_range);
+    }
+
+    #[test]
+    fn a_west_wind_blows_towards_the_east_and_a_north_wind_towards_the_south() {
+        let w = WindRow::from_speed_direction(0.0, 10.0, 270.0);
+        assert_eq!((w.east_mps, w.north_mps), (10.0, 0.0));
+        let n = WindRow::from_speed_direction(0.0, 10.0, 360.0);
+        assert_eq!((n.east_mps, n.north_mps), (0.0, -10.0));
+        // From the south-west (225°): towards the north-east.
+        let sw = WindRow::from_speed_direction(0.0, 10.0, 225.0);
+        let h = std::f64::consts::FRAC_1_SQRT_2 * 10.0;
+        assert!((sw.east_mps - h).abs() < 1e-12 && (sw.north_mps - h).abs() < 1e-12);
     }
 
     #[test]

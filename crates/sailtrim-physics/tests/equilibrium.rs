@@ -9,8 +9,8 @@ use sailtrim_physics::Vec3;
 use sailtrim_physics::atmosphere::{G0_MPS2, GravityModel};
 use sailtrim_physics::equilibrium::stability::{self, Stability};
 use sailtrim_physics::equilibrium::{
-    BalloonMass, BalloonSpec, ControlMode, DerivativeModel, Equilibrium, EquilibriumError, Problem,
-    SailAero, SailBody, SolverOptions, State, StopReason,
+    BalloonMass, BalloonSpec, ControlMode, DerivativeModel, Equilibrium, EquilibriumError, Input,
+    Problem, SailAero, SailBody, SolverOptions, State, StopReason,
 };
 use sailtrim_physics::vector::Vec2;
 
@@ -391,10 +391,7 @@ fn a_cl_above_cl_max_is_refused_as_unreachable() {
         assert!(
             matches!(
                 &e,
-                EquilibriumError::Invalid {
-                    field: "control.value",
-                    ..
-                }
+                EquilibriumError::Invalid(i) if i.issues.iter().any(|i| i.input == Input::ControlValue)
             ),
             "{e:?}"
         );
@@ -411,10 +408,7 @@ fn a_float_altitude_outside_the_standard_atmosphere_is_refused() {
         assert!(
             matches!(
                 &e,
-                EquilibriumError::Invalid {
-                    field: "balloon.float_altitude_m",
-                    ..
-                }
+                EquilibriumError::Invalid(i) if i.issues.iter().any(|i| i.input == Input::BalloonFloatAltitude)
             ),
             "{h}: {e:?}"
         );
@@ -424,10 +418,7 @@ fn a_float_altitude_outside_the_standard_atmosphere_is_refused() {
     p.balloon.mass = BalloonMass::FloatAltitude(10_000.0);
     assert!(matches!(
         solve_err(&p),
-        EquilibriumError::Invalid {
-            field: "balloon.float_altitude_m",
-            ..
-        }
+        EquilibriumError::Invalid(i) if i.issues.iter().any(|i| i.input == Input::BalloonFloatAltitude)
     ));
 }
 
@@ -440,10 +431,7 @@ fn a_sail_without_mass_is_refused() {
         assert!(
             matches!(
                 &e,
-                EquilibriumError::Invalid {
-                    field: "sail.mass_kg",
-                    ..
-                }
+                EquilibriumError::Invalid(i) if i.issues.iter().any(|i| i.input == Input::SailMass)
             ),
             "{m}: {e:?}"
         );
@@ -458,25 +446,31 @@ fn without_a_wind_difference_the_sail_has_no_airspeed_and_no_answer_is_made_up()
     assert!(matches!(&e, EquilibriumError::NoRelativeWind), "{e:?}");
 }
 
+/// Whether `e` is an invalid input naming `input`.
+fn names(e: &EquilibriumError, input: Input) -> bool {
+    matches!(e, EquilibriumError::Invalid(i) if i.issues.iter().any(|i| i.input == input))
+}
+
 #[test]
-fn a_balloon_too_small_to_float_is_refused() {
+fn a_balloon_too_small_to_float_is_refused_as_an_input_error_on_its_size_or_mass() {
+    // Issue 11: an input error at the balloon's size (or mass), not a failed solve.
     // 10 m radius: ρ(35 km)·V = 35 kg cannot carry a 50 kg sail.
     let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
     p.balloon.volume_m3 = sphere_volume(10.0);
     let e = solve_err(&p);
-    assert!(matches!(e, EquilibriumError::NoFloat(_)), "{e:?}");
+    assert!(names(&e, Input::BalloonSize), "{e:?}");
     // A given mass that sinks even with the sail on the ground
     // (ρ(15 km)·V ≈ 102 t).
     let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
     p.balloon.mass = BalloonMass::Given(200_000.0);
     let e = solve_err(&p);
-    assert!(matches!(e, EquilibriumError::NoFloat(_)), "{e:?}");
+    assert!(names(&e, Input::BalloonSize), "{e:?}");
     // A given mass so light it would rise above 86 km (ρ(86 km)·V ≈ 7 t).
     let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
     p.balloon.mass = BalloonMass::Given(1.0);
     p.balloon.volume_m3 = 1e9;
     let e = solve_err(&p);
-    assert!(matches!(e, EquilibriumError::NoFloat(_)), "{e:?}");
+    assert!(names(&e, Input::BalloonMass), "{e:?}");
 }
 
 #[test]

@@ -14,7 +14,7 @@ use sailtrim_physics::equilibrium::optimum::{
     Binding, ControlVariable, Optimum, maximize_cross_wind_drift,
 };
 use sailtrim_physics::equilibrium::{
-    ControlMode, Equilibrium, EquilibriumError, Problem, SolverOptions, State,
+    ControlMode, Equilibrium, EquilibriumError, Input, Problem, SolverOptions, State,
 };
 
 // ---------------------------------------------------------------------------
@@ -526,11 +526,8 @@ fn an_invalid_problem_is_refused() {
     let e = maximize_cross_wind_drift(&p, ControlVariable::Elevator, &options()).unwrap_err();
     assert!(
         matches!(
-            e,
-            EquilibriumError::Invalid {
-                field: "sail.mass_kg",
-                ..
-            }
+            &e,
+            EquilibriumError::Invalid(i) if i.issues.iter().any(|i| i.input == Input::SailMass)
         ),
         "{e:?}"
     );
@@ -540,11 +537,8 @@ fn an_invalid_problem_is_refused() {
         maximize_cross_wind_drift(&p, ControlVariable::LiftCoefficient, &options()).unwrap_err();
     assert!(
         matches!(
-            e,
-            EquilibriumError::Invalid {
-                field: "sail.cl_max",
-                ..
-            }
+            &e,
+            EquilibriumError::Invalid(i) if i.issues.iter().any(|i| i.input == Input::SailClMax)
         ),
         "{e:?}"
     );
@@ -665,10 +659,9 @@ fn when_every_scanned_setting_violates_a_limit_the_error_names_it() {
     p.sail.cl_max = 0.01;
     let e = maximize_cross_wind_drift(&p, ControlVariable::Alpha, &options()).unwrap_err();
     match &e {
-        EquilibriumError::Invalid {
-            field: "control",
-            reason,
-        } => assert!(reason.contains("21 violate cl_max"), "{reason}"),
+        EquilibriumError::NoFeasibleSetting { reason } => {
+            assert!(reason.contains("21 violate cl_max"), "{reason}")
+        }
         other => panic!("{other:?}"),
     }
     println!("{e}");

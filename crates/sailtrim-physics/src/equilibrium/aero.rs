@@ -8,6 +8,7 @@
 
 use std::sync::Arc;
 
+use super::input::{Input, InvalidInput, Issues};
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 use crate::vlm::{Condition, VlmError, VlmSystem};
@@ -22,9 +23,10 @@ pub struct AeroLoads {
     pub cl: f64,
     pub cd: f64,
     pub cy: f64,
-    /// Largest section lift coefficient (the VLM's strips; the derivative
-    /// model has none and reports CL).
+    /// Largest and smallest section lift coefficient (the VLM's strips;
+    /// the derivative model has none and reports CL for both).
     pub max_section_cl: f64,
+    pub min_section_cl: f64,
 }
 
 /// A caller's aerodynamic model: thesis eqs 4.19–4.26 with the elevator
@@ -121,7 +123,54 @@ impl SailAero {
     }
 }
 
+/// Largest fixed deflection of a control, rad (45°).
+pub const MAX_CONTROL_DEFLECTION_RAD: f64 = std::f64::consts::FRAC_PI_4;
+
 impl LatticeAero {
+    /// The lattice of `system` flown with the control named `elevator` as
+    /// the equilibrium's elevator (`required`: the geometry must have it;
+    /// otherwise a sail without it trims itself) and the other controls held
+    /// at `fixed_rad` (by name).
+    pub fn new(
+        system: Arc<VlmSystem>,
+        elevator: &str,
+        required: bool,
+        fixed_rad: &std::collections::BTreeMap<String, f64>,
+        center_of_mass_m: Vec3,
+    ) -> Result<LatticeAero, InvalidInput> {
+        let controls = &system.lattice().controls;
+        let mut fixed = vec![0.0; controls.len()];
+        let mut issues = Issues::default();
+        for (name, &rad) in fixed_rad {
+            let input = Input::SailFixedControl(name.clone());
+            match controls.iter().position(|n| n == name) {
+                Some(_) if name == elevator => issues.push(
+                    input,
+                    "the elevator is set by the equilibrium; fix only the other controls",
+                ),
+                Some(i) if rad.is_finite() && rad.abs() <= MAX_CONTROL_DEFLECTION_RAD => {
+                    fixed[i] = rad
+                }
+                Some(_) => issues.push(input, "must be within ±45°"),
+                None => issues.push(input, format!("no control named \"{name}\"")),
+            }
+        }
+        let elevator_index = controls.iter().position(|n| n == elevator);
+        if elevator_index.is_none() && required {
+            issues.push(
+                Input::SailElevatorControl,
+                format!("no control named \"{elevator}\" in the geometry"),
+            );
+        }
+        issues.finish()?;
+        Ok(LatticeAero {
+            system,
+            elevator: elevator_index,
+            fixed_controls_rad: fixed,
+            center_of_mass_m,
+        })
+    }
+
     pub fn condition(&self, alpha_rad: f64, beta_rad: f64, elevator_rad: f64) -> Condition {
         let mut controls = self.fixed_controls_rad.clone();
         if let Some(e) = self.elevator {
@@ -149,11 +198,12 @@ impl LatticeAero {
         // Move the moment from the lattice reference point to the CM.
         let moment = l.moment_per_q_m3
             + (reference - self.center_of_mass_m).cross(&l.applied_force_per_q_m2);
-        let max_section_cl = r
+        let (min_section_cl, max_section_cl) = r
             .strips
             .iter()
-            .map(|s| s.cl)
-            .fold(f64::NEG_INFINITY, f64::max);
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
+                (lo.min(s.cl), hi.max(s.cl))
+            });
         Ok(AeroLoads {
             force_per_q_m2: l.force_per_q_m2,
             moment_cm_per_q_m3: moment,
@@ -161,6 +211,7 @@ impl LatticeAero {
             cd: l.coefficients.cd,
             cy: l.coefficients.cy,
             max_section_cl,
+            min_section_cl,
         })
     }
 }
@@ -193,6 +244,7 @@ impl DerivativeModel {
             cd,
             cy,
             max_section_cl: cl,
+            min_section_cl: cl,
         }
     }
 }

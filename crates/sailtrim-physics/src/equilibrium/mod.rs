@@ -11,18 +11,23 @@
 //! caller's derivatives.
 
 mod aero;
+mod input;
 mod newton;
 pub mod optimum;
 pub mod stability;
 mod state;
+mod validate;
 
 pub use aero::{AeroLoads, DerivativeModel, LatticeAero, SailAero};
+pub use input::{Input, InvalidInput, Issue};
 pub use newton::{SolverOptions, SolverReport, StopReason};
 pub use state::{State, UNKNOWNS};
+pub use validate::{Inputs, MAX_ALPHA_RAD, MAX_ELEVATOR_LIMIT_RAD};
 
 use crate::atmosphere::{AtmosphereError, GravityModel, us76};
 use crate::balloon::Balloon;
 use crate::vector::Vec3;
+use crate::vlm::VlmError;
 use crate::wind::WindProfile;
 
 /// The sail as a rigid body. Points in geometry axes (x aft, y from the
@@ -86,10 +91,11 @@ pub struct Problem {
 /// Why no equilibrium is returned.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EquilibriumError {
-    #[error("{field}: {reason}")]
-    Invalid { field: &'static str, reason: String },
+    /// The problem breaks a rule (see [`Problem::validate`]).
+    #[error(transparent)]
+    Invalid(#[from] InvalidInput),
     #[error("the balloon cannot float: {0}")]
-    NoFloat(String),
+    NoFloat(FloatFailure),
     #[error("atmosphere: {0}")]
     Atmosphere(#[from] AtmosphereError),
     #[error(
@@ -100,7 +106,7 @@ pub enum EquilibriumError {
         iterations: usize,
         residual_norm: f64,
         /// The scaled residuals at the last iterate, in the order of [`UNKNOWNS`].
-        residuals: Vec<f64>,
+        residuals: [f64; 11],
     },
     #[error(
         "the tether would have to push (vertical pull on the balloon {vertical_pull_n:.3} N): the lift asked for exceeds what a taut tether can balance"
@@ -109,13 +115,38 @@ pub enum EquilibriumError {
     #[error("the sail would fly above the balloon")]
     SailAboveBalloon,
     #[error("the aerodynamic model failed: {0}")]
-    Aero(String),
+    Aero(#[from] VlmError),
+    #[error("an iterate of the solver is not finite")]
+    NonFiniteIterate,
     #[error("the sail meets no relative wind: the wind is the same at the sail and at the balloon")]
     NoRelativeWind,
     #[error("the eigenvalues of the attitude stiffness did not converge")]
     EigenvaluesNotConverged,
+    /// A converged trim outside the range the aerodynamic model holds in.
+    #[error(
+        "the trim needs {quantity} = {value_deg:.1}°, outside the ±{limit_deg:.0}° in which the aerodynamic model holds"
+    )]
+    OutsideModelRange {
+        quantity: &'static str,
+        value_deg: f64,
+        limit_deg: f64,
+    },
+    /// No setting of the searched control gives a feasible equilibrium.
+    #[error("{reason}")]
+    NoFeasibleSetting { reason: String },
     #[error("the solve ran past its deadline after {iterations} iterations")]
     DeadlineExceeded { iterations: usize },
+}
+
+/// Why the balloon has no float altitude.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum FloatFailure {
+    #[error("the balloon's {volume_m3:.0} m³ cannot carry the sail at {altitude_m:.0} m")]
+    CannotCarry { volume_m3: f64, altitude_m: f64 },
+    #[error("it sinks even at {altitude_m:.0} m, where the sail would touch the ground")]
+    Sinks { altitude_m: f64 },
+    #[error("it would rise above 86 km, the top of the standard atmosphere")]
+    Rises,
 }
 
 /// Feasibility flags of a converged state.
@@ -123,7 +154,7 @@ pub enum EquilibriumError {
 pub struct Flags {
     /// CL above the sail's CL_max.
     pub stall: bool,
-    /// A strip's cl above the section cl_max.
+    /// A strip's |cl| above the section cl_max (either side).
     pub section_stall: bool,
     /// |δe| beyond the elevator limit.
     pub elevator_saturated: bool,
@@ -141,110 +172,6 @@ pub struct Equilibrium {
 }
 
 impl Problem {
-    /// Checks the inputs the solver relies on.
-    pub fn validate(&self) -> Result<(), EquilibriumError> {
-        let positive = |field: &'static str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(EquilibriumError::Invalid {
-                    field,
-                    reason: format!("must be a positive number, got {v}"),
-                })
-            }
-        };
-        positive("sail.mass_kg", self.sail.mass_kg)?;
-        positive("sail.cl_max", self.sail.cl_max)?;
-        positive("sail.section_cl_max", self.sail.section_cl_max)?;
-        positive("sail.elevator_limit_deg", self.sail.elevator_limit_rad)?;
-        positive("balloon.volume_m3", self.balloon.volume_m3)?;
-        positive("balloon.drag_coefficient", self.balloon.drag_coefficient)?;
-        positive("tether.length_m", self.tether_length_m)?;
-        if self.tether_length_m > 80_000.0 {
-            return Err(EquilibriumError::Invalid {
-                field: "tether.length_m",
-                reason: "must be shorter than the 86 km atmosphere".into(),
-            });
-        }
-        for (field, v) in [
-            ("sail.center_of_mass_m", self.sail.center_of_mass_m),
-            ("sail.tether_point_m", self.sail.tether_point_m),
-        ] {
-            if !crate::vector::is_finite(&v) {
-                return Err(EquilibriumError::Invalid {
-                    field,
-                    reason: "must be finite".into(),
-                });
-            }
-        }
-        if (self.sail.center_of_mass_m - self.sail.tether_point_m).norm() < 1e-6 {
-            return Err(EquilibriumError::Invalid {
-                field: "sail.center_of_mass_m",
-                reason: "must differ from the tether point: a sail hung at its centre of mass has no attitude".into(),
-            });
-        }
-        match self.balloon.mass {
-            BalloonMass::Given(m) => positive("balloon.mass_kg", m)?,
-            BalloonMass::FloatAltitude(h) => {
-                us76(h).map_err(|e| EquilibriumError::Invalid {
-                    field: "balloon.float_altitude_m",
-                    reason: e.to_string(),
-                })?;
-                if h - self.tether_length_m < 0.0 {
-                    return Err(EquilibriumError::Invalid {
-                        field: "balloon.float_altitude_m",
-                        reason: format!(
-                            "the sail would hang {:.0} m below sea level on a {:.0} m tether",
-                            self.tether_length_m - h,
-                            self.tether_length_m
-                        ),
-                    });
-                }
-            }
-        }
-        let cmd = match self.control {
-            ControlMode::Alpha(a) => a,
-            ControlMode::LiftCoefficient(c) => c,
-            ControlMode::Elevator(d) => d,
-        };
-        if !cmd.is_finite() {
-            return Err(EquilibriumError::Invalid {
-                field: "control.value",
-                reason: "must be a finite number".into(),
-            });
-        }
-        match self.control {
-            ControlMode::Alpha(a) if a.abs() > 30f64.to_radians() => Err(EquilibriumError::Invalid {
-                field: "control.value",
-                reason: format!("an angle of attack within ±30° is expected, got {:.3}°", a.to_degrees()),
-            }),
-            ControlMode::LiftCoefficient(c) if c > self.sail.cl_max || c < -self.sail.cl_max => {
-                Err(EquilibriumError::Invalid {
-                    field: "control.value",
-                    reason: format!(
-                        "CL = {c} is unreachable: beyond the sail's CL_max of ±{}",
-                        self.sail.cl_max
-                    ),
-                })
-            }
-            ControlMode::Elevator(d) if d.abs() > self.sail.elevator_limit_rad => Err(EquilibriumError::Invalid {
-                field: "control.value",
-                reason: format!(
-                    "an elevator deflection within the limit of ±{:.2}° is expected, got {:.3}°",
-                    self.sail.elevator_limit_rad.to_degrees(),
-                    d.to_degrees()
-                ),
-            }),
-            ControlMode::Alpha(_) | ControlMode::LiftCoefficient(_) if !self.aero.has_elevator() => {
-                Err(EquilibriumError::Invalid {
-                    field: "control.mode",
-                    reason: "a sail without an elevator trims itself: use the `elevator` mode with value 0".into(),
-                })
-            }
-            _ => Ok(()),
-        }
-    }
-
     /// Balloon mass, kg: given, or what floats at the float altitude with
     /// the sail hanging straight below at zero lift.
     pub fn balloon_mass_kg(&self) -> Result<f64, EquilibriumError> {
@@ -257,10 +184,10 @@ impl Problem {
                 let load = self.sail.mass_kg * g.gravity_mps2(h_sail);
                 let m = us76(h)?.density_kg_m3 * self.balloon.volume_m3 - load / g.gravity_mps2(h);
                 if m <= 0.0 {
-                    return Err(EquilibriumError::NoFloat(format!(
-                        "the balloon's {:.0} m³ cannot carry the sail at {h:.0} m",
-                        self.balloon.volume_m3
-                    )));
+                    return Err(EquilibriumError::NoFloat(FloatFailure::CannotCarry {
+                        volume_m3: self.balloon.volume_m3,
+                        altitude_m: h,
+                    }));
                 }
                 Ok(m)
             }

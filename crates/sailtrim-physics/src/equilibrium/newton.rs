@@ -6,8 +6,10 @@ use std::time::Instant;
 
 use nalgebra::{SMatrix, SVector};
 
+use super::input::{Input, InvalidInput, Issues};
 use super::state::KM;
-use super::{ControlMode, Equilibrium, EquilibriumError, Flags, Problem, State};
+use super::validate::{MAX_ALPHA_RAD, MAX_ELEVATOR_LIMIT_RAD};
+use super::{ControlMode, Equilibrium, EquilibriumError, Flags, FloatFailure, Problem, State};
 use crate::atmosphere::{MAX_ALTITUDE_M, us76};
 use crate::frames::{attitude, geometry_to_body, wind_frame};
 use crate::vector::{Vec2, Vec3};
@@ -35,6 +37,31 @@ impl Default for SolverOptions {
     }
 }
 
+impl SolverOptions {
+    /// The caps a caller may set: 1–`max_iterations` iterations, a
+    /// tolerance in (0, 1e-9] (looser answers are not returned), at most 50
+    /// continuation steps.
+    pub fn check(&self, max_iterations: usize) -> Result<(), InvalidInput> {
+        let mut issues = Issues::default();
+        if self.max_iterations == 0 || self.max_iterations > max_iterations {
+            issues.push(
+                Input::SolverMaxIterations,
+                format!("must be within 1–{max_iterations}"),
+            );
+        }
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0 && self.tolerance <= 1e-9) {
+            issues.push(
+                Input::SolverTolerance,
+                "must be within (0, 1e-9]: looser answers are not returned",
+            );
+        }
+        if self.continuation_steps > 50 {
+            issues.push(Input::SolverContinuationSteps, "must be at most 50");
+        }
+        issues.finish()
+    }
+}
+
 /// How far past a limit (in CL, or rad) a state must be to be flagged.
 pub(crate) const LIMIT_MARGIN: f64 = 1e-9;
 
@@ -52,16 +79,23 @@ pub enum StopReason {
     DeadlineExceeded,
 }
 
-impl std::fmt::Display for StopReason {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
+impl StopReason {
+    /// Snake-case name, as on the wire.
+    pub fn as_str(&self) -> &'static str {
+        match self {
             StopReason::Converged => "converged",
             StopReason::MaxIterations => "max_iterations",
             StopReason::Stalled => "stalled",
             StopReason::Diverged => "diverged",
             StopReason::SingularJacobian => "singular_jacobian",
             StopReason::DeadlineExceeded => "deadline_exceeded",
-        })
+        }
+    }
+}
+
+impl std::fmt::Display for StopReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
     }
 }
 
@@ -200,7 +234,7 @@ fn finish(
                 reason,
                 iterations: out.iterations,
                 residual_norm: out.residual_norm,
-                residuals: out.residuals.to_vec(),
+                residuals: out.residuals,
             });
         }
     };
@@ -213,12 +247,29 @@ fn finish(
     if state.sail_altitude_m >= state.balloon_altitude_m {
         return Err(EquilibriumError::SailAboveBalloon);
     }
+    // A linear aerodynamic model answers at any angle; a trim it gives far
+    // outside the range it was built for is not an answer.
+    for (quantity, value, limit) in [
+        ("α", state.alpha_rad, MAX_ALPHA_RAD),
+        ("β", state.beta_rad, MAX_ALPHA_RAD),
+        ("δe", state.elevator_rad, MAX_ELEVATOR_LIMIT_RAD),
+    ] {
+        if value.abs() > limit + LIMIT_MARGIN {
+            return Err(EquilibriumError::OutsideModelRange {
+                quantity,
+                value_deg: value.to_degrees(),
+                limit_deg: limit.to_degrees(),
+            });
+        }
+    }
     let sail = &problem.sail;
     // A state at a limit (CL = CL_max asked for) is not past it: the
     // margin keeps the flags from hanging on the solver's last digits.
     let flags = Flags {
         stall: state.loads.cl.abs() > sail.cl_max + LIMIT_MARGIN,
-        section_stall: state.loads.max_section_cl > sail.section_cl_max + LIMIT_MARGIN,
+        // Either side: a strip stalls at −cl_max as at +cl_max.
+        section_stall: state.loads.max_section_cl > sail.section_cl_max + LIMIT_MARGIN
+            || state.loads.min_section_cl < -(sail.section_cl_max + LIMIT_MARGIN),
         elevator_saturated: state.elevator_rad.abs() > sail.elevator_limit_rad + LIMIT_MARGIN,
         outside_wind_table: !state.wind_in_range,
     };
@@ -252,14 +303,12 @@ pub(super) fn float_altitude(
     };
     let (mut lo, mut hi) = (problem.tether_length_m.min(MAX_ALTITUDE_M), MAX_ALTITUDE_M);
     if net(lo)? < 0.0 {
-        return Err(EquilibriumError::NoFloat(format!(
-            "it sinks even at {lo:.0} m, where the sail would touch the ground"
-        )));
+        return Err(EquilibriumError::NoFloat(FloatFailure::Sinks {
+            altitude_m: lo,
+        }));
     }
     if net(hi)? > 0.0 {
-        return Err(EquilibriumError::NoFloat(
-            "it would rise above 86 km, the top of the standard atmosphere".into(),
-        ));
+        return Err(EquilibriumError::NoFloat(FloatFailure::Rises));
     }
     for _ in 0..80 {
         let mid = 0.5 * (lo + hi);
@@ -282,10 +331,7 @@ fn start(
     let hang = arm_g.norm();
     let aero = |a: f64, b: f64, d: f64, n: &mut usize| {
         *n += 1;
-        problem
-            .aero
-            .loads(a, b, d)
-            .map_err(|e| EquilibriumError::Aero(e.to_string()))
+        problem.aero.loads(a, b, d).map_err(EquilibriumError::from)
     };
     // Pitching moment about the tether point (weight hangs along the span, so
     // this is nearly the whole pitch balance of a hanging sail).
@@ -374,14 +420,8 @@ fn trim_elevator(
     }
     let h = 0.02;
     *evaluations += 2;
-    let l0 = problem
-        .aero
-        .loads(alpha, 0.0, 0.0)
-        .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
-    let l1 = problem
-        .aero
-        .loads(alpha, 0.0, h)
-        .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
+    let l0 = problem.aero.loads(alpha, 0.0, 0.0)?;
+    let l1 = problem.aero.loads(alpha, 0.0, h)?;
     let slope = (pitch_t(&l1) - pitch_t(&l0)) / h;
     Ok(if slope.abs() > 1e-12 {
         (-pitch_t(&l0) / slope).clamp(-0.4, 0.4)

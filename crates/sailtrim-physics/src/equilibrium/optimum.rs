@@ -143,7 +143,7 @@ pub struct Optimum {
 /// Errors: the problem's own faults ([`EquilibriumError::Invalid`],
 /// [`EquilibriumError::NoFloat`]) and [`EquilibriumError::DeadlineExceeded`]
 /// at once; when no scanned setting is feasible, the last solver error if
-/// none converged, else [`EquilibriumError::Invalid`] on `control` naming the
+/// none converged, else [`EquilibriumError::NoFeasibleSetting`] naming the
 /// constraints the samples violate.
 pub fn maximize_cross_wind_drift(
     problem: &Problem,
@@ -362,7 +362,7 @@ impl Search<'_> {
         let eq = match result {
             Ok(eq) => eq,
             Err(e @ EquilibriumError::DeadlineExceeded { .. })
-            | Err(e @ EquilibriumError::Invalid { .. })
+            | Err(e @ EquilibriumError::Invalid(_))
             | Err(e @ EquilibriumError::NoFloat(_)) => return Err(e),
             Err(e @ EquilibriumError::SlackTether { .. }) => {
                 self.last_error = Some(e);
@@ -580,8 +580,7 @@ impl Search<'_> {
             ControlVariable::Alpha => ("α (°)", 180.0 / std::f64::consts::PI),
             ControlVariable::Elevator => ("δe (°)", 180.0 / std::f64::consts::PI),
         };
-        EquilibriumError::Invalid {
-            field: "control",
+        EquilibriumError::NoFeasibleSetting {
             reason: format!(
                 "no {name} in [{:.4}, {:.4}] gives a feasible equilibrium: of {} settings scanned, {}",
                 lo * scale,

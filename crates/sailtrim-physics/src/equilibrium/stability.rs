@@ -63,10 +63,7 @@ fn total_moment(
     let air_g = geometry_to_body(-(f_e * va));
     let alpha = air_g.z.atan2(air_g.x);
     let beta = (-air_g.y / s.airspeed_mps).clamp(-1.0, 1.0).asin();
-    let loads = problem
-        .aero
-        .loads(alpha, beta, s.elevator_rad)
-        .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
+    let loads = problem.aero.loads(alpha, beta, s.elevator_rad)?;
     let moment = geometry_to_body(loads.moment_cm_per_q_m3) * s.dynamic_pressure_pa;
     let arm = geometry_to_body(problem.sail.tether_point_m - problem.sail.center_of_mass_m);
     let tension_f = f_e * s.tension_at_sail_n;
@@ -155,7 +152,6 @@ fn neutral_point(
             .aero
             .loads(a, s.beta_rad, s.elevator_rad)
             .map(|l| l.moment_cm_per_q_m3.y / (area * chord))
-            .map_err(|e| EquilibriumError::Aero(e.to_string()))
     };
     let cm_alpha_cm = (m(s.alpha_rad + h)? - m(s.alpha_rad - h)?) / (2.0 * h);
     Ok(problem.sail.center_of_mass_m.x - chord * cm_alpha_cm / cl_alpha)
@@ -171,8 +167,7 @@ fn centre_of_lift_arm(problem: &Problem, eq: &Equilibrium) -> Result<f64, Equili
             let s = &eq.state;
             let r = l
                 .system
-                .evaluate(&l.condition(s.alpha_rad, s.beta_rad, s.elevator_rad))
-                .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
+                .evaluate(&l.condition(s.alpha_rad, s.beta_rad, s.elevator_rad))?;
             let (num, den) = r.strips.iter().fold((0.0, 0.0), |(n, d), st| {
                 let lift = st.circulation_m * st.width_m;
                 (n + lift * (st.position_m.y - y_t).abs(), d + lift)

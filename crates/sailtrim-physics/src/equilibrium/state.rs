@@ -9,7 +9,7 @@
 use super::aero::AeroLoads;
 use super::{ControlMode, EquilibriumError, Problem};
 use crate::atmosphere::us76;
-use crate::frames::{Rotation, attitude, geometry_to_body, wind_frame};
+use crate::frames::{OFrame, Rotation, attitude, geometry_to_body, wind_frame};
 use crate::tether::{LineStart, integrate};
 use crate::vector::{Vec2, Vec3};
 
@@ -100,25 +100,15 @@ impl State {
         ]
     }
 
-    /// Horizontal unit vectors (east, north) of the O frame: x along the
-    /// wind at the balloon (east in a calm), z across it, to the right
-    /// looking downwind.
-    pub fn o_frame_axes(&self) -> (Vec2, Vec2) {
-        let wb = self.wind_balloon_mps;
-        let speed = wb.x.hypot(wb.y);
-        let ox = if speed > 1e-9 {
-            Vec2::new(wb.x / speed, wb.y / speed)
-        } else {
-            Vec2::new(1.0, 0.0)
-        };
-        (ox, Vec2::new(ox.y, -ox.x))
+    /// The O frame of this state (x̂ along the wind at the balloon).
+    pub fn o_frame(&self) -> OFrame {
+        OFrame::of_wind(self.wind_balloon_mps)
     }
 
     /// The balloon's velocity through its air across the wind (O frame z,
     /// right of the wind looking downwind), m/s: what the sail is for.
     pub fn cross_wind_drift_mps(&self) -> f64 {
-        let (_, oz) = self.o_frame_axes();
-        self.drift_mps.x * oz.x + self.drift_mps.y * oz.y
+        self.o_frame().across(self.drift_mps)
     }
 }
 
@@ -168,7 +158,7 @@ impl Problem {
         let u = self.unscale(x);
         let [tx, ty, tz, de, h_s, t_e, t_n, t_u, v_e, v_n, h_b] = u;
         if u.iter().any(|v| !v.is_finite()) {
-            return Err(EquilibriumError::Aero("non-finite iterate".into()));
+            return Err(EquilibriumError::NonFiniteIterate);
         }
         let g = &self.gravity;
         let air_s = us76(h_s)?;
@@ -192,10 +182,7 @@ impl Problem {
         let air_g = geometry_to_body(-sail_velocity_f);
         let alpha = air_g.z.atan2(air_g.x);
         let beta = (-air_g.y / speed).clamp(-1.0, 1.0).asin();
-        let loads = self
-            .aero
-            .loads(alpha, beta, de)
-            .map_err(|e| EquilibriumError::Aero(e.to_string()))?;
+        let loads = self.aero.loads(alpha, beta, de)?;
         let force_f = geometry_to_body(loads.force_per_q_m2) * q;
         let moment_f = geometry_to_body(loads.moment_cm_per_q_m3) * q;
         let tension = Vec3::new(t_e, t_n, t_u);
@@ -233,7 +220,7 @@ impl Problem {
                     bottom_tension_n: -tension,
                     ground_velocity_mps: ground,
                 };
-                let line = integrate(&c, &start, &self.wind, g, false)?;
+                let line = integrate(&c, &start, &self.wind, g, true)?;
                 (line.force_on_balloon_n, h_b - line.top_m.z, Some(line))
             }
         };

@@ -224,20 +224,12 @@ impl GeometryError {
 }
 
 fn finite(value: f64, at: impl Fn() -> Location) -> Result<f64, GeometryError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(GeometryError::NotFinite { at: at() })
-    }
+    crate::check::finite(value).map_err(|_| GeometryError::NotFinite { at: at() })
 }
 
 fn positive(value: f64, at: impl Fn() -> Location) -> Result<f64, GeometryError> {
     finite(value, &at)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(GeometryError::NotPositive { at: at(), value })
-    }
+    crate::check::positive(value).map_err(|_| GeometryError::NotPositive { at: at(), value })
 }
 
 fn vec_finite(v: Vec3, at: impl Fn() -> Location) -> Result<Vec3, GeometryError> {

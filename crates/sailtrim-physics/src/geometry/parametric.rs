@@ -66,24 +66,19 @@ fn at(field: &'static str) -> Location {
 }
 
 fn check_positive(v: f64, field: &'static str) -> Result<(), GeometryError> {
-    if !v.is_finite() {
-        Err(GeometryError::NotFinite { at: at(field) })
-    } else if v <= 0.0 {
-        Err(GeometryError::NotPositive {
+    check_finite(v, field)?;
+    crate::check::positive(v)
+        .map(|_| ())
+        .map_err(|_| GeometryError::NotPositive {
             at: at(field),
             value: v,
         })
-    } else {
-        Ok(())
-    }
 }
 
 fn check_finite(v: f64, field: &'static str) -> Result<(), GeometryError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(GeometryError::NotFinite { at: at(field) })
-    }
+    crate::check::finite(v)
+        .map(|_| ())
+        .map_err(|_| GeometryError::NotFinite { at: at(field) })
 }
 
 impl WingParams {

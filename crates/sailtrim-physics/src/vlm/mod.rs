@@ -65,3 +65,36 @@ pub enum VlmError {
         iterations: usize,
     },
 }
+
+/// The lattice alone at one condition, as `/v1/aero` and `sailtrim vlm`
+/// report it: the loads with every derivative, trimmed first when asked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AeroAnalysis {
+    /// The loads at the condition (with the trimmed deflection in its
+    /// `condition`), with derivatives.
+    pub result: AeroResult,
+    pub derivatives: Derivatives,
+    /// Neutral point x, geometry axes, m.
+    pub neutral_point_x_m: f64,
+}
+
+/// Evaluates `system` at `condition`, first setting control `trim` so that
+/// Cm = 0 about the reference point when given.
+pub fn analyze(
+    system: &VlmSystem,
+    condition: &Condition,
+    trim: Option<usize>,
+) -> Result<AeroAnalysis, VlmError> {
+    let mut result = match trim {
+        Some(c) => system.trim_pitch(condition, c),
+        None => system.evaluate_with_derivatives(condition),
+    }?;
+    // Both paths ask for derivatives; a result without them is a bug here.
+    let derivatives = result.derivatives.take().ok_or(VlmError::Singular)?;
+    let reference = &system.lattice().reference;
+    Ok(AeroAnalysis {
+        neutral_point_x_m: derivatives.neutral_point_x_m(reference.point_m.x, reference.chord_m),
+        derivatives,
+        result,
+    })
+}

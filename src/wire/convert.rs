@@ -1,0 +1,442 @@
+//! The one conversion from an [`AnalysisRequest`] to the physics: wire types
+//! become physics types without checks of their own, the physics validates
+//! ([`Inputs::validate`] before the lattice is built, [`Problem::new`]
+//! after), and every [`Input`] it names is mapped here to the request's JSON
+//! pointer. Only the request's *shape* is checked here: which of two
+//! alternative fields was given.
+
+use std::collections::BTreeMap;
+
+use sailtrim_physics::Vec3;
+use sailtrim_physics::analysis::Options;
+use sailtrim_physics::atmosphere::GravityModel;
+use sailtrim_physics::equilibrium::optimum::ControlVariable as PhysicsVariable;
+use sailtrim_physics::equilibrium::{
+    BalloonMass, BalloonSpec, ControlMode as PhysicsMode, DerivativeModel, Input, Inputs,
+    InvalidInput, LatticeAero, Problem, SailAero, SailBody, SolverOptions,
+};
+use sailtrim_physics::geometry::GeometryLimits;
+use sailtrim_physics::tether::Cable;
+use sailtrim_physics::vlm::VlmError;
+use sailtrim_physics::wind::{WindProfile, WindRow as PhysicsWindRow};
+
+use super::request::{
+    AeroModelKind, AnalysisRequest, Control, ControlMode, ControlVariable, DEFAULT_ELEVATOR,
+    Derivatives, WindRow,
+};
+use super::{FieldError, InputError, pointer_token};
+use crate::lattices::{BuildEach, BuildError, SystemSource};
+
+/// Limits the edge enforces on a request.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AnalysisLimits {
+    pub geometry: GeometryLimits,
+    pub max_wind_rows: usize,
+    pub max_iterations: usize,
+}
+
+impl Default for AnalysisLimits {
+    fn default() -> Self {
+        AnalysisLimits {
+            geometry: GeometryLimits::default(),
+            max_wind_rows: 1000,
+            max_iterations: 200,
+        }
+    }
+}
+
+/// A validated problem and how to analyse it.
+#[derive(Debug, Clone)]
+pub struct Converted {
+    pub problem: Problem,
+    pub options: Options,
+}
+
+impl AnalysisRequest {
+    /// Validates and converts (meshing and factoring the lattice).
+    pub fn to_problem(&self, limits: &AnalysisLimits) -> Result<Converted, InputError> {
+        self.to_problem_with(limits, &BuildEach)
+    }
+
+    /// As [`Self::to_problem`], taking the factored lattice from `systems`
+    /// (a sweep shares one factorization between points of one geometry).
+    pub fn to_problem_with(
+        &self,
+        limits: &AnalysisLimits,
+        systems: &dyn SystemSource,
+    ) -> Result<Converted, InputError> {
+        let mut errors = Vec::new();
+        let inputs = self.inputs(limits, &mut errors);
+        let options = self.options();
+        // The rules that need no lattice first: a bad request costs no meshing.
+        if let Some(Err(e)) = inputs.as_ref().map(Inputs::validate) {
+            errors.extend(self.fields(&e));
+        }
+        if let Err(e) = options.solver.check(limits.max_iterations) {
+            errors.extend(self.fields(&e));
+        }
+        let (Some(inputs), true) = (inputs, errors.is_empty()) else {
+            return Err(InputError::Invalid(errors));
+        };
+        let aero = self.aero(limits, systems, inputs.sail.center_of_mass_m)?;
+        let problem = Problem::new(inputs, aero).map_err(|e| self.invalid(&e))?;
+        if options.search.is_some() && !problem.aero.has_elevator() {
+            return Err(InputError::field(
+                "/control/mode",
+                "a sail without an elevator trims itself: there is no control setting to search; use the `elevator` mode with value 0",
+            ));
+        }
+        Ok(Converted { problem, options })
+    }
+
+    /// The physics' issues as the request's fields.
+    pub fn invalid(&self, e: &InvalidInput) -> InputError {
+        InputError::Invalid(self.fields(e))
+    }
+
+    fn fields(&self, e: &InvalidInput) -> Vec<FieldError> {
+        e.issues
+            .iter()
+            .map(|i| FieldError {
+                pointer: self.pointer(&i.input),
+                message: i.message.clone(),
+            })
+            .collect()
+    }
+
+    /// Where `input` lives in this request.
+    fn pointer(&self, input: &Input) -> String {
+        let s = |p: &str| p.to_string();
+        match input {
+            Input::SailMass => s("/sail/mass_kg"),
+            Input::SailCenterOfMass => s("/sail/center_of_mass_m"),
+            Input::SailTetherPoint => s("/sail/tether_point_m"),
+            Input::SailClMax => s("/sail/cl_max"),
+            Input::SailSectionClMax => s("/sail/section_cl_max"),
+            Input::SailElevatorLimit => s("/sail/elevator_limit_deg"),
+            Input::SailElevatorControl => s("/sail/elevator_control"),
+            Input::SailFixedControl(name) => {
+                format!("/sail/controls_deg/{}", pointer_token(name))
+            }
+            Input::BalloonMass => s("/balloon/mass_kg"),
+            Input::BalloonFloatAltitude => s("/balloon/float_altitude_m"),
+            // The field the request gave the size by.
+            Input::BalloonSize if self.balloon.radius_m.is_some() => s("/balloon/radius_m"),
+            Input::BalloonSize => s("/balloon/volume_m3"),
+            Input::BalloonDragCoefficient => s("/balloon/drag_coefficient"),
+            Input::TetherLength => s("/tether/length_m"),
+            Input::TetherLinearDensity => s("/tether/linear_density_kg_m"),
+            Input::TetherDiameter => s("/tether/diameter_m"),
+            Input::TetherNormalDrag => s("/tether/normal_drag_coefficient"),
+            Input::TetherTangentialDrag => s("/tether/tangential_drag_coefficient"),
+            Input::TetherSteps => s("/tether/steps"),
+            Input::Wind => s("/wind/profile"),
+            Input::WindRow { row, field } => self.wind_pointer(*row, field),
+            Input::ControlMode => s("/control/mode"),
+            Input::ControlValue => s("/control/value"),
+            Input::Derivative(name) => format!("/aero_model/derivatives/{name}"),
+            Input::GravitationalConstant => s("/constants/gravitational_constant"),
+            Input::EarthMass => s("/constants/earth_mass_kg"),
+            Input::EarthRadius => s("/constants/earth_radius_m"),
+            Input::Mach => s("/aero_model/mach"),
+            Input::SolverMaxIterations => s("/solver/max_iterations"),
+            Input::SolverTolerance => s("/solver/tolerance"),
+            Input::SolverContinuationSteps => s("/solver/continuation_steps"),
+        }
+    }
+
+    /// A wind row's field, named as the row gave it (a speed/direction row
+    /// has no `east_mps`: its components are the whole row's).
+    fn wind_pointer(&self, row: usize, field: &str) -> String {
+        let by_components = matches!(
+            self.wind.profile.get(row),
+            Some(WindRow::Components(_)) | None
+        );
+        match field {
+            "east_mps" | "north_mps" if by_components => format!("/wind/profile/{row}/{field}"),
+            "altitude_m" => format!("/wind/profile/{row}/altitude_m"),
+            _ => format!("/wind/profile/{row}"),
+        }
+    }
+
+    /// Everything but the aerodynamics, unchecked (the physics checks);
+    /// `None` when the request's shape leaves a part undefined.
+    fn inputs(&self, limits: &AnalysisLimits, shape: &mut Vec<FieldError>) -> Option<Inputs> {
+        let s = &self.sail;
+        let b = &self.balloon;
+        let mass = match (b.mass_kg, b.float_altitude_m) {
+            (Some(m), None) => Some(BalloonMass::Given(m)),
+            (None, Some(h)) => Some(BalloonMass::FloatAltitude(h)),
+            _ => {
+                shape.push(field(
+                    "/balloon",
+                    "give exactly one of `mass_kg` or `float_altitude_m`",
+                ));
+                None
+            }
+        };
+        let volume = match (b.volume_m3, b.radius_m) {
+            (Some(v), None) => Some(v),
+            (None, Some(r)) => Some(4.0 / 3.0 * std::f64::consts::PI * r.powi(3)),
+            _ => {
+                shape.push(field(
+                    "/balloon",
+                    "give exactly one of `volume_m3` or `radius_m`",
+                ));
+                None
+            }
+        };
+        let wind = self.wind_profile(limits, shape);
+        let control = self.control_mode(shape);
+        let t = &self.tether;
+        Some(Inputs {
+            sail: SailBody {
+                mass_kg: s.mass_kg,
+                center_of_mass_m: Vec3::from(s.center_of_mass_m),
+                tether_point_m: Vec3::from(s.tether_point_m),
+                cl_max: s.cl_max,
+                section_cl_max: s.section_cl_max,
+                elevator_limit_rad: s.elevator_limit_deg.to_radians(),
+            },
+            balloon: BalloonSpec {
+                mass: mass?,
+                volume_m3: volume?,
+                drag_coefficient: b.drag_coefficient,
+            },
+            tether_length_m: t.length_m,
+            cable: Some(Cable {
+                linear_density_kg_m: t.linear_density_kg_m,
+                diameter_m: t.diameter_m,
+                normal_drag_coefficient: t.normal_drag_coefficient,
+                tangential_drag_coefficient: t.tangential_drag_coefficient,
+                steps: t.steps,
+            })
+            .filter(|c| !c.is_ideal()),
+            wind: wind?,
+            control: control?,
+            gravity: self.gravity(),
+        })
+    }
+
+    fn wind_profile(
+        &self,
+        limits: &AnalysisLimits,
+        shape: &mut Vec<FieldError>,
+    ) -> Option<WindProfile> {
+        let rows = self
+            .wind
+            .profile
+            .iter()
+            .map(|r| match *r {
+                WindRow::Components(c) => PhysicsWindRow {
+                    altitude_m: c.altitude_m,
+                    east_mps: c.east_mps,
+                    north_mps: c.north_mps,
+                },
+                WindRow::SpeedDirection(d) => {
+                    PhysicsWindRow::from_speed_direction(d.altitude_m, d.speed_mps, d.direction_deg)
+                }
+            })
+            .collect();
+        let speeds = self
+            .wind
+            .profile
+            .iter()
+            .enumerate()
+            .filter_map(|(i, r)| match r {
+                WindRow::SpeedDirection(d)
+                    if !(d.speed_mps.is_finite()
+                        && d.speed_mps >= 0.0
+                        && d.direction_deg.is_finite()) =>
+                {
+                    Some(field(
+                        format!("/wind/profile/{i}"),
+                        "speed_mps must be a finite number ≥ 0 and direction_deg finite",
+                    ))
+                }
+                _ => None,
+            });
+        let bad: Vec<FieldError> = speeds.collect();
+        if !bad.is_empty() {
+            shape.extend(bad);
+            return None;
+        }
+        match WindProfile::new(rows, limits.max_wind_rows) {
+            Ok(w) => Some(w),
+            Err(e) => {
+                let pointer = match e.row() {
+                    Some((row, f)) => self.wind_pointer(row, f),
+                    None => "/wind/profile".into(),
+                };
+                shape.push(field(pointer, e.to_string()));
+                None
+            }
+        }
+    }
+
+    /// The control's mode and value; `max_cross_wind_drift` holds a placeholder
+    /// inside the limits (the search replaces it).
+    fn control_mode(&self, shape: &mut Vec<FieldError>) -> Option<PhysicsMode> {
+        let Control {
+            mode,
+            value,
+            variable,
+        } = self.control;
+        let value = match (mode, value, variable) {
+            (ControlMode::MaxCrossWindDrift, None, _) => 0.0,
+            (ControlMode::MaxCrossWindDrift, Some(_), _) => {
+                shape.push(field(
+                    "/control/value",
+                    "max_cross_wind_drift finds the setting itself: give `variable`, not `value`",
+                ));
+                return None;
+            }
+            (_, _, Some(_)) => {
+                shape.push(field(
+                    "/control/variable",
+                    "only the max_cross_wind_drift mode takes a `variable`",
+                ));
+                return None;
+            }
+            (_, None, None) => {
+                shape.push(field("/control/value", "the mode's setting is required"));
+                return None;
+            }
+            (_, Some(v), None) => v,
+        };
+        Some(match mode {
+            ControlMode::Alpha => PhysicsMode::Alpha(value.to_radians()),
+            ControlMode::Cl => PhysicsMode::LiftCoefficient(value),
+            ControlMode::Elevator | ControlMode::MaxCrossWindDrift => {
+                PhysicsMode::Elevator(value.to_radians())
+            }
+        })
+    }
+
+    fn gravity(&self) -> GravityModel {
+        let mut g = GravityModel::default();
+        if let Some(c) = &self.constants {
+            g.gravitational_constant = c.gravitational_constant.unwrap_or(g.gravitational_constant);
+            g.earth_mass_kg = c.earth_mass_kg.unwrap_or(g.earth_mass_kg);
+            g.earth_radius_m = c.earth_radius_m.unwrap_or(g.earth_radius_m);
+        }
+        g
+    }
+
+    fn options(&self) -> Options {
+        let mut solver = SolverOptions::default();
+        if let Some(sv) = &self.solver {
+            solver.max_iterations = sv.max_iterations.unwrap_or(solver.max_iterations);
+            solver.tolerance = sv.tolerance.unwrap_or(solver.tolerance);
+            solver.continuation_steps = sv.continuation_steps.unwrap_or(solver.continuation_steps);
+        }
+        let search = (self.control.mode == ControlMode::MaxCrossWindDrift).then(|| {
+            match self.control.variable.unwrap_or_default() {
+                ControlVariable::Cl => PhysicsVariable::LiftCoefficient,
+                ControlVariable::Alpha => PhysicsVariable::Alpha,
+                ControlVariable::Elevator => PhysicsVariable::Elevator,
+            }
+        });
+        Options {
+            solver,
+            search,
+            compare_massless: self.tether.compare_massless,
+            closed_form: false,
+        }
+    }
+
+    /// The aerodynamic model: the factored lattice of the geometry, or the derivatives.
+    fn aero(
+        &self,
+        limits: &AnalysisLimits,
+        systems: &dyn SystemSource,
+        center_of_mass_m: Vec3,
+    ) -> Result<SailAero, InputError> {
+        let model = self.aero_model.clone().unwrap_or_default();
+        match model.model {
+            AeroModelKind::Vlm => {
+                let geometry = self.sail.geometry.as_ref().ok_or_else(|| {
+                    InputError::field(
+                        "/sail/geometry",
+                        "the `vlm` aerodynamic model needs the sail's geometry",
+                    )
+                })?;
+                let converted = geometry.to_geometry("/sail/geometry")?;
+                let mach = model.mach.or(converted.avl_mach).unwrap_or(0.0);
+                let system = systems
+                    .system(&converted.geometry, mach, &limits.geometry)
+                    .map_err(|e| match e {
+                        BuildError::Geometry(g) => geometry.lattice_error(&g, "/sail/geometry"),
+                        BuildError::Vlm(VlmError::MachOutOfRange { mach }) => InputError::field(
+                            if model.mach.is_some() {
+                                "/aero_model/mach"
+                            } else {
+                                "/sail/geometry/avl"
+                            },
+                            format!("must be within [0, 0.9), got {mach}"),
+                        ),
+                        BuildError::Vlm(v) => InputError::field("/sail/geometry", v.to_string()),
+                    })?;
+                let s = &self.sail;
+                let fixed: BTreeMap<String, f64> = s
+                    .controls_deg
+                    .iter()
+                    .map(|(k, v)| (k.clone(), v.to_radians()))
+                    .collect();
+                let lattice = LatticeAero::new(
+                    system,
+                    &s.elevator_control,
+                    s.elevator_control != DEFAULT_ELEVATOR,
+                    &fixed,
+                    center_of_mass_m,
+                )
+                .map_err(|e| self.invalid(&e))?;
+                Ok(SailAero::Lattice(Box::new(lattice)))
+            }
+            AeroModelKind::Derivatives => {
+                let d = model.derivatives.ok_or_else(|| {
+                    InputError::field(
+                        "/aero_model/derivatives",
+                        "the `derivatives` model needs its coefficients",
+                    )
+                })?;
+                Ok(SailAero::Derivatives(derivative_model(&d)))
+            }
+        }
+    }
+}
+
+fn field(pointer: impl Into<String>, message: impl Into<String>) -> FieldError {
+    FieldError {
+        pointer: pointer.into(),
+        message: message.into(),
+    }
+}
+
+fn derivative_model(d: &Derivatives) -> DerivativeModel {
+    DerivativeModel {
+        area_m2: d.reference_area_m2,
+        chord_m: d.reference_chord_m,
+        span_m: d.reference_span_m,
+        cl0: d.CL0,
+        cl_alpha: d.CL_alpha_per_rad,
+        cl_de: d.CL_elevator_per_rad,
+        cd0: d.CD0,
+        k: d.k,
+        cd_de2: d.CD_elevator2_per_rad2,
+        cy_beta: d.CY_beta_per_rad,
+        cy_de: d.CY_elevator_per_rad,
+        roll0: d.Cl0,
+        roll_alpha: d.Cl_alpha_per_rad,
+        roll_beta: d.Cl_beta_per_rad,
+        roll_de: d.Cl_elevator_per_rad,
+        pitch0: d.Cm0,
+        pitch_alpha: d.Cm_alpha_per_rad,
+        pitch_beta: d.Cm_beta_per_rad,
+        pitch_de: d.Cm_elevator_per_rad,
+        yaw0: d.Cn0,
+        yaw_alpha: d.Cn_alpha_per_rad,
+        yaw_beta: d.Cn_beta_per_rad,
+        yaw_de: d.Cn_elevator_per_rad,
+    }
+}
