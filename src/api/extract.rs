@@ -1,14 +1,26 @@
-//! The JSON body extractor: content type, size and syntax problems become
-//! problem+json answers (415, 413, 400), and invalid content a 422 that names
-//! each field by JSON pointer.
+//! The request extractors. The JSON body: content type, size, syntax and
+//! arrival-time problems become problem+json answers (415, 413, 400, 408),
+//! and invalid content a 422 that names each field by JSON pointer. The query
+//! string: a parameter given twice, or one that does not parse, is a 422
+//! problem naming it, never axum's plain-text rejection.
+
+use std::collections::BTreeSet;
+use std::time::Duration;
 
 use axum::body::Bytes;
-use axum::extract::{FromRequest, Request};
+use axum::extract::{FromRequest, FromRequestParts, Request};
+use axum::http::request::Parts;
 use axum::http::{StatusCode, header};
 use serde::de::DeserializeOwned;
 
 use super::problem::Problem;
-use crate::wire::from_json;
+use crate::wire::{FieldError, InputError, from_json};
+
+/// How long a whole request body may take to arrive (a request extension,
+/// set by the router): a client that trickles or stalls its body gets a 408
+/// instead of holding a connection and a handler.
+#[derive(Debug, Clone, Copy)]
+pub struct BodyReadTimeout(pub Duration);
 
 /// A request body parsed as `T`.
 pub struct JsonBody<T>(pub T);
@@ -50,7 +62,15 @@ where
                 ),
             ));
         }
-        let bytes = Bytes::from_request(req, state).await.map_err(|rejection| {
+        let timeout = req.extensions().get::<BodyReadTimeout>().map(|t| t.0);
+        let read = Bytes::from_request(req, state);
+        let read = match timeout {
+            Some(t) => tokio::time::timeout(t, read)
+                .await
+                .map_err(|_| Problem::body_timeout(t.as_secs_f64()))?,
+            None => read.await,
+        };
+        let bytes = read.map_err(|rejection| {
             if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
                 Problem::new(
                     StatusCode::PAYLOAD_TOO_LARGE,
@@ -65,5 +85,47 @@ where
         let text = std::str::from_utf8(&bytes)
             .map_err(|e| Problem::malformed(format!("the body is not UTF-8: {e}")))?;
         from_json::<T>(text).map(JsonBody).map_err(Problem::from)
+    }
+}
+
+/// The query string parsed as `T`; each parameter at most once.
+pub struct QueryParams<T>(pub T);
+
+impl<S, T> FromRequestParts<S> for QueryParams<T>
+where
+    T: DeserializeOwned,
+    S: Send + Sync,
+{
+    type Rejection = Problem;
+
+    async fn from_request_parts(parts: &mut Parts, _: &S) -> Result<Self, Self::Rejection> {
+        let query = parts.uri.query().unwrap_or("");
+        let pairs: Vec<(String, String)> = serde_urlencoded::from_str(query).map_err(|e| {
+            Problem::from(InputError::field(
+                "",
+                format!("the query string does not parse: {e}"),
+            ))
+        })?;
+        let mut seen = BTreeSet::new();
+        let mut repeated = BTreeSet::new();
+        for (name, _) in &pairs {
+            if !seen.insert(name.as_str()) {
+                repeated.insert(name.as_str());
+            }
+        }
+        if !repeated.is_empty() {
+            return Err(Problem::invalid(
+                repeated
+                    .into_iter()
+                    .map(|name| FieldError {
+                        pointer: format!("/{}", name.replace('~', "~0").replace('/', "~1")),
+                        message: format!("the query parameter {name} is given more than once"),
+                    })
+                    .collect(),
+            ));
+        }
+        serde_urlencoded::from_str::<T>(query)
+            .map(QueryParams)
+            .map_err(|e| Problem::from(InputError::field("", e.to_string())))
     }
 }

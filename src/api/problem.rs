@@ -161,3 +161,16 @@ impl IntoResponse for Problem {
         response
     }
 }
+
+impl Problem {
+    /// A request body that did not arrive within the service's body-read
+    /// timeout (issue 11: slow clients).
+    pub fn body_timeout(seconds: f64) -> Problem {
+        Problem::new(
+            StatusCode::REQUEST_TIMEOUT,
+            "body-timeout",
+            "Request body timeout",
+            format!("the request body did not arrive within the service's limit of {seconds} s"),
+        )
+    }
+}

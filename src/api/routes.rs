@@ -4,13 +4,13 @@
 use std::time::{Duration, Instant};
 
 use axum::Json;
-use axum::extract::{Query, State};
+use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use serde::{Deserialize, Serialize};
 
 use super::AppState;
-use super::extract::JsonBody;
+use super::extract::{JsonBody, QueryParams};
 use super::pool::PoolError;
 use super::problem::{Problem, from_analysis};
 use crate::reference;
@@ -157,7 +157,7 @@ pub struct AtmosphereQuery {
     )
 )]
 pub async fn atmosphere_at(
-    Query(q): Query<AtmosphereQuery>,
+    QueryParams(q): QueryParams<AtmosphereQuery>,
 ) -> Result<Json<AtmosphereResponse>, Problem> {
     let raw = q.altitude_m.ok_or_else(|| {
         Problem::from(InputError::field(
