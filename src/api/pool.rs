@@ -2,8 +2,14 @@
 //! CPU-bound work never runs on the async runtime; admission is decided at
 //! once — when every worker and queue slot is taken the caller is told so
 //! (and answers 503), instead of piling requests up.
+//!
+//! A batch unit (a sweep's) may also *park*: when its output cannot be
+//! delivered (a streaming client that reads slowly) it leaves the worker and
+//! waits on the async runtime, keeping its admission, until there is room.
 
+use std::future::Future;
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::pin::Pin;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::sync::{Arc, Mutex};
@@ -21,6 +27,17 @@ pub enum PoolError {
     Panicked,
     #[error("the pool is shut down")]
     Closed,
+}
+
+/// What a batch unit does after a step.
+pub enum Step {
+    /// Queue the next step.
+    Continue,
+    /// The unit is finished: give its admission back.
+    Done,
+    /// Leave the worker until the future resolves: `true` queues the next
+    /// step, `false` ends the unit.
+    Park(Pin<Box<dyn Future<Output = bool> + Send>>),
 }
 
 /// A fixed pool of solver threads behind a bounded admission count.
@@ -117,7 +134,9 @@ impl SolverPool {
     /// together hold at most one unit per worker. Each unit calls
     /// `step` on a worker with its own state from `init`, and queues itself
     /// again after every call, so that other jobs interleave with a long
-    /// batch in arrival order; a unit ends when `step` returns `false`.
+    /// batch in arrival order; a unit ends when `step` returns
+    /// [`Step::Done`], and waits off the workers on [`Step::Park`] (on the
+    /// runtime of the caller; without one, a park ends the unit).
     pub fn run_batch<S, I, F>(
         &self,
         slots: usize,
@@ -127,7 +146,7 @@ impl SolverPool {
     where
         S: Send + 'static,
         I: Fn() -> S,
-        F: Fn(&mut S) -> bool + Send + Sync + 'static,
+        F: Fn(&mut S) -> Step + Send + Sync + 'static,
     {
         let mut admitted = 0;
         while admitted < slots.max(1) {
@@ -145,14 +164,18 @@ impl SolverPool {
         if admitted == 0 {
             return Err(PoolError::Overloaded);
         }
+        let runtime = tokio::runtime::Handle::try_current().ok();
         for _ in 0..admitted {
             let unit = BatchUnit {
                 sender: self.sender.clone(),
-                admitted: Arc::clone(&self.admitted),
-                batch_units: Arc::clone(&self.batch_units),
+                _admission: Admission {
+                    admitted: Arc::clone(&self.admitted),
+                    batch_units: Arc::clone(&self.batch_units),
+                },
                 state: init(),
                 step: Arc::clone(&step),
                 span: tracing::Span::current(),
+                runtime: runtime.clone(),
             };
             unit.enqueue();
         }
@@ -160,49 +183,65 @@ impl SolverPool {
     }
 }
 
+/// A batch unit's admission, given back when the unit is dropped: whether
+/// it finished, panicked, could not be queued, or was parked on a runtime
+/// that shut down.
+struct Admission {
+    admitted: Arc<AtomicUsize>,
+    batch_units: Arc<AtomicUsize>,
+}
+
+impl Drop for Admission {
+    fn drop(&mut self) {
+        self.admitted.fetch_sub(1, Ordering::SeqCst);
+        self.batch_units.fetch_sub(1, Ordering::SeqCst);
+    }
+}
+
 /// One admitted unit of a batch: runs a step, then queues itself again.
 struct BatchUnit<S, F> {
     sender: SyncSender<Job>,
-    admitted: Arc<AtomicUsize>,
-    batch_units: Arc<AtomicUsize>,
+    _admission: Admission,
     state: S,
     step: Arc<F>,
     span: tracing::Span,
+    runtime: Option<tokio::runtime::Handle>,
 }
 
 impl<S, F> BatchUnit<S, F>
 where
     S: Send + 'static,
-    F: Fn(&mut S) -> bool + Send + Sync + 'static,
+    F: Fn(&mut S) -> Step + Send + Sync + 'static,
 {
     /// Puts the unit's next step on the queue. An admitted unit always has
     /// room (admissions never exceed the channel's capacity); if the pool is
     /// shut down the unit is dropped and its admission returned.
     fn enqueue(self) {
         let sender = self.sender.clone();
-        let admitted = Arc::clone(&self.admitted);
-        let batch_units = Arc::clone(&self.batch_units);
         let job: Job = Box::new(move || {
             let mut unit = self;
-            let go_on = {
+            let next = {
                 let _entered = unit.span.clone().entered();
-                catch_unwind(AssertUnwindSafe(|| (unit.step)(&mut unit.state))).unwrap_or(false)
+                catch_unwind(AssertUnwindSafe(|| (unit.step)(&mut unit.state)))
+                    .unwrap_or(Step::Done)
             };
-            if go_on {
-                unit.enqueue();
-            } else {
-                unit.release();
+            match next {
+                Step::Continue => unit.enqueue(),
+                Step::Done => drop(unit),
+                Step::Park(room) => match unit.runtime.clone() {
+                    Some(runtime) => {
+                        runtime.spawn(async move {
+                            if room.await {
+                                unit.enqueue();
+                            }
+                        });
+                    }
+                    None => drop(unit),
+                },
             }
         });
-        if sender.try_send(job).is_err() {
-            admitted.fetch_sub(1, Ordering::SeqCst);
-            batch_units.fetch_sub(1, Ordering::SeqCst);
-        }
-    }
-
-    fn release(self) {
-        self.admitted.fetch_sub(1, Ordering::SeqCst);
-        self.batch_units.fetch_sub(1, Ordering::SeqCst);
+        // On failure the job, and with it the unit's admission, is dropped.
+        let _ = sender.try_send(job);
     }
 }
 

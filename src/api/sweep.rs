@@ -4,9 +4,16 @@
 //! points. With `Accept: application/x-ndjson` each result is one line,
 //! sent as it finishes; otherwise the answer is one document in input order.
 //! A client that goes away cancels the points not yet started.
+//!
+//! Memory is bounded whatever the client does: results pass through a
+//! channel of [`CHANNEL_RESULTS`] entries. A unit whose result finds the
+//! channel full keeps it aside (one per unit at most) and parks off the
+//! workers until the client has read enough to make room; a client that
+//! reads nothing for the write timeout is dropped and its points cancelled.
 
-use std::convert::Infallible;
-use std::sync::Arc;
+use std::collections::VecDeque;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use axum::Json;
@@ -18,6 +25,7 @@ use tokio::sync::mpsc;
 
 use super::AppState;
 use super::extract::JsonBody;
+use super::pool::Step;
 use super::problem::Problem;
 use crate::sweep::{Slot, SweepJob, SweepSettings};
 use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResultDto};
@@ -28,6 +36,99 @@ pub const NDJSON: &str = "application/x-ndjson";
 enum Message {
     Line(Bytes),
     Result(Box<SweepResultDto>),
+}
+
+/// Results that may wait for the client in the channel (a streamed line of
+/// a full analysis is a few KB).
+pub const CHANNEL_RESULTS: usize = 32;
+
+/// The way from the units to the handler: the bounded channel, the results
+/// set aside while it was full, and whether the sweep was given up.
+struct Delivery {
+    tx: mpsc::Sender<Message>,
+    overflow: Mutex<VecDeque<Message>>,
+    abandoned: AtomicBool,
+    /// Set when the client read nothing for the write timeout (apart, so
+    /// that the response stream can see it without keeping the sender).
+    stalled: Arc<AtomicBool>,
+}
+
+impl Delivery {
+    /// Offers one result; `false` once nobody listens.
+    fn offer(&self, m: Message) -> bool {
+        match self.tx.try_send(m) {
+            Ok(()) => true,
+            Err(mpsc::error::TrySendError::Full(m)) => {
+                if let Ok(mut o) = self.overflow.lock() {
+                    o.push_back(m);
+                }
+                true
+            }
+            Err(mpsc::error::TrySendError::Closed(_)) => false,
+        }
+    }
+
+    /// Moves what was set aside into the channel; `true` when nothing is left.
+    fn flush(&self) -> bool {
+        let Ok(mut o) = self.overflow.lock() else {
+            return true;
+        };
+        while let Some(m) = o.pop_front() {
+            match self.tx.try_send(m) {
+                Ok(()) => {}
+                Err(mpsc::error::TrySendError::Full(m)) => {
+                    o.push_front(m);
+                    return false;
+                }
+                Err(mpsc::error::TrySendError::Closed(_)) => {
+                    o.clear();
+                    return true;
+                }
+            }
+        }
+        true
+    }
+
+    fn is_empty(&self) -> bool {
+        self.overflow.lock().map_or(true, |o| o.is_empty())
+    }
+
+    /// Waits, off the workers, until the channel has room for what was set
+    /// aside; `false` if the client went away or read nothing for `stall`.
+    async fn room(self: Arc<Self>, stall: Duration) -> bool {
+        let give_up = tokio::time::Instant::now() + stall;
+        loop {
+            if self.abandoned.load(Ordering::SeqCst) {
+                return false;
+            }
+            let permit = match tokio::time::timeout_at(give_up, self.tx.reserve()).await {
+                Ok(Ok(permit)) => permit,
+                Ok(Err(_)) => {
+                    self.abandoned.store(true, Ordering::SeqCst);
+                    return false;
+                }
+                Err(_) => {
+                    if !self.stalled.swap(true, Ordering::SeqCst) {
+                        ::metrics::counter!("sweep_clients_stalled_total").increment(1);
+                        tracing::warn!(
+                            stall_s = stall.as_secs_f64(),
+                            "a streamed sweep's client read nothing: dropped, its points cancelled"
+                        );
+                    }
+                    self.abandoned.store(true, Ordering::SeqCst);
+                    return false;
+                }
+            };
+            let next = self.overflow.lock().ok().and_then(|mut o| o.pop_front());
+            match next {
+                Some(m) => permit.send(m),
+                None => return true,
+            }
+            if self.is_empty() {
+                return true;
+            }
+        }
+    }
 }
 
 /// A parametric sweep of a base request.
@@ -69,39 +170,84 @@ pub async fn sweep(
         deadline: Some(started + Duration::from_secs_f64(state.config.sweep_deadline_s)),
         stop: Some(Arc::clone(&state.draining)),
     };
-    let (tx, mut rx) = mpsc::unbounded_channel::<Message>();
+    let (tx, mut rx) = mpsc::channel::<Message>(CHANNEL_RESULTS);
+    let delivery = Arc::new(Delivery {
+        tx,
+        overflow: Mutex::new(VecDeque::new()),
+        abandoned: AtomicBool::new(false),
+        stalled: Arc::new(AtomicBool::new(false)),
+    });
     // Lines are serialised on the worker, keeping the runtime free.
-    let sink: crate::sweep::Sink = if streamed {
-        Box::new(move |r| {
-            let mut line = serde_json::to_vec(&r).unwrap_or_default();
-            line.push(b'\n');
-            tx.send(Message::Line(Bytes::from(line))).is_ok()
-        })
-    } else {
-        Box::new(move |r| tx.send(Message::Result(Box::new(r))).is_ok())
+    let sink: crate::sweep::Sink = {
+        let delivery = Arc::clone(&delivery);
+        if streamed {
+            Box::new(move |r| {
+                let mut line = serde_json::to_vec(&r).unwrap_or_default();
+                line.push(b'\n');
+                delivery.offer(Message::Line(Bytes::from(line)))
+            })
+        } else {
+            Box::new(move |r| delivery.offer(Message::Result(Box::new(r))))
+        }
     };
     let workers = state.pool.workers();
     let job = Arc::new(SweepJob::new(plan, settings, workers, sink));
     let units = workers.min(job.segments()).max(1);
     let step_job = Arc::clone(&job);
+    let step_delivery = Arc::clone(&delivery);
+    let stall = Duration::from_secs_f64(state.config.write_timeout_s);
     let admitted = state.pool.run_batch(
         units,
         Slot::default,
-        Arc::new(move |slot: &mut Slot| step_job.step(slot)),
+        Arc::new(move |slot: &mut Slot| {
+            let d = &step_delivery;
+            if d.abandoned.load(Ordering::SeqCst) {
+                step_job.cancel();
+                return Step::Done;
+            }
+            // A result still waiting for room: no new point until it is
+            // delivered, and the worker goes to other requests meanwhile.
+            if !d.flush() {
+                return Step::Park(Box::pin(Arc::clone(d).room(stall)));
+            }
+            if step_job.step(slot) || !d.is_empty() {
+                Step::Continue
+            } else {
+                Step::Done
+            }
+        }),
     );
     // The job lives on in the units; the handler keeps only the receiver.
     drop(job);
+    let stalled = Arc::clone(&delivery.stalled);
+    drop(delivery);
     if admitted.is_err() {
         ::metrics::counter!("solver_pool_rejections_total").increment(1);
         return Err(Problem::overloaded(1));
     }
     ::metrics::counter!("sweep_points_total").increment(n as u64);
     if streamed {
-        let stream = futures_util::stream::unfold(rx, |mut rx| async move {
-            loop {
-                match rx.recv().await? {
-                    Message::Line(b) => return Some((Ok::<Bytes, Infallible>(b), rx)),
-                    Message::Result(_) => continue,
+        // A client dropped for stalling gets a broken stream, not a clean end
+        // that would read as a complete answer.
+        let stream = futures_util::stream::unfold(Some(rx), move |rx| {
+            let stalled = Arc::clone(&stalled);
+            async move {
+                let mut rx = rx?;
+                loop {
+                    match rx.recv().await {
+                        Some(Message::Line(b)) => return Some((Ok(b), Some(rx))),
+                        Some(Message::Result(_)) => continue,
+                        None if stalled.load(Ordering::SeqCst) => {
+                            return Some((
+                                Err(std::io::Error::new(
+                                    std::io::ErrorKind::TimedOut,
+                                    "the client stopped reading",
+                                )),
+                                None,
+                            ));
+                        }
+                        None => return None,
+                    }
                 }
             }
         });
