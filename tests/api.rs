@@ -11,6 +11,11 @@ use tower::ServiceExt;
 
 use sailtrim::api::{AppState, Config, app};
 
+#[path = "api/fuzz.rs"]
+mod fuzz;
+#[path = "api/hardening.rs"]
+mod hardening;
+
 /// An edit of the reference request.
 type Edit = Box<dyn Fn(&mut Value)>;
 
@@ -334,7 +339,7 @@ async fn cors_preflight_allows_any_origin_and_exposes_the_headers() {
 #[tokio::test]
 async fn configured_origins_are_the_only_ones_allowed() {
     let c = Config {
-        cors_origins: vec!["https://ok.example".into()],
+        cors_origins: sailtrim::api::CorsOrigins::Only(vec!["https://ok.example".into()]),
         ..config()
     };
     let req = |origin: &str| {
