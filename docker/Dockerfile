@@ -80,9 +80,15 @@ COPY --from=builder /out/sailtrim /usr/local/bin/sailtrim
 # `runAsNonRoot` admission checks and readers of this file need not guess.
 USER 65532:65532
 
+# Locked down by default (README, "Operations"): no cross-origin browser
+# access (set SAILTRIM_CORS_ORIGINS to your front end's origin), and /metrics
+# only on its own port, which is not for the outside world.
 ENV SAILTRIM_BIND=0.0.0.0:8080 \
+    SAILTRIM_METRICS_BIND=0.0.0.0:9090 \
+    SAILTRIM_CORS_ORIGINS=none \
+    SAILTRIM_DRAIN_TIMEOUT_S=15 \
     RUST_LOG=info
-EXPOSE 8080
+EXPOSE 8080 9090
 
 # `sailtrim healthcheck` GETs http://127.0.0.1:8080/healthz and exits 0 on 200
 # (no curl in distroless). If you change the port in SAILTRIM_BIND, override
@@ -90,7 +96,8 @@ EXPOSE 8080
 HEALTHCHECK --interval=10s --timeout=5s --start-period=10s --retries=3 \
     CMD ["/usr/local/bin/sailtrim", "healthcheck"]
 
-# The service drains in-flight requests on SIGTERM.
+# The service drains in-flight requests on SIGTERM, for at most
+# SAILTRIM_DRAIN_TIMEOUT_S.
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["/usr/local/bin/sailtrim"]
 CMD ["serve"]

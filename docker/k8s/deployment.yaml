@@ -28,10 +28,11 @@ spec:
         app.kubernetes.io/component: api
       annotations:
         prometheus.io/scrape: "true"
-        prometheus.io/port: "8080"
+        prometheus.io/port: "9090"
         prometheus.io/path: /metrics
     spec:
-      # preStop sleep (5 s) + SAILTRIM_DEADLINE_S (10 s) to drain + margin.
+      # preStop sleep (5 s) + SAILTRIM_DRAIN_TIMEOUT_S (15 s, itself >= the
+      # 10 s deadline) + margin.
       terminationGracePeriodSeconds: 30
       automountServiceAccountToken: false
       enableServiceLinks: false
@@ -58,9 +59,15 @@ spec:
             - name: http
               containerPort: 8080
               protocol: TCP
+            # /metrics only; the Service does not expose it.
+            - name: metrics
+              containerPort: 9090
+              protocol: TCP
           env:
             - name: SAILTRIM_BIND
               value: "0.0.0.0:8080"
+            - name: SAILTRIM_METRICS_BIND
+              value: "0.0.0.0:9090"
             # One solver thread per CPU of the limit (rounded up). Solves are
             # CPU-bound, so more threads than the CFS quota only adds latency.
             - name: SAILTRIM_WORKERS
@@ -75,8 +82,20 @@ spec:
               value: "1048576"
             # - name: SAILTRIM_QUEUE            # waiting requests before 503; unset = one per worker
             #   value: "4"
-            # - name: SAILTRIM_CORS_ORIGINS     # comma-separated; unset/empty/* = any origin
-            #   value: "https://planner.example.com"
+            # Comma-separated browser origins; `none` = no cross-origin access.
+            # An overlay sets the front end's, e.g. "https://planner.example.com".
+            - name: SAILTRIM_CORS_ORIGINS
+              value: "none"
+            - name: SAILTRIM_MAX_CONNECTIONS
+              value: "2048"
+            - name: SAILTRIM_HEADER_READ_TIMEOUT_S
+              value: "10"
+            - name: SAILTRIM_BODY_READ_TIMEOUT_S
+              value: "15"
+            - name: SAILTRIM_WRITE_TIMEOUT_S
+              value: "30"
+            - name: SAILTRIM_DRAIN_TIMEOUT_S
+              value: "15"
             - name: RUST_LOG
               value: info
           # Memory: a largest request (SAILTRIM_MAX_PANELS=4000) peaks at
