@@ -15,6 +15,7 @@
 #               served: what the server closed, its open files and RSS
 #
 # Usage: scripts/load.sh [seconds per part, default 10] [MODE...|all]
+# SAILTRIM_BIN=path uses that binary instead of building the release one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs="${1:-10}"
@@ -23,18 +24,21 @@ modes=("$@")
 [[ ${#modes[@]} -eq 0 ]] && modes=(throughput)
 [[ "${modes[*]}" == all ]] && modes=(throughput retry slow)
 
-cargo build --release --locked --quiet --bin sailtrim
+bin="${SAILTRIM_BIN:-target/release/sailtrim}"
+if [[ -z "${SAILTRIM_BIN:-}" ]]; then
+  cargo build --release --locked --quiet --bin sailtrim
+fi
 body=target/load-reference.json
-target/release/sailtrim example analyze >"$body"
+"$bin" example analyze >"$body"
 port=18632
 server=""
 
 start_server() {
-  env SAILTRIM_BIND="127.0.0.1:$port" RUST_LOG=warn target/release/sailtrim serve "$@" \
+  env SAILTRIM_BIND="127.0.0.1:$port" RUST_LOG=warn "$bin" serve "$@" \
     >target/load-server.log 2>&1 &
   server=$!
   for _ in $(seq 1 100); do
-    target/release/sailtrim healthcheck --url "http://127.0.0.1:$port/healthz" >/dev/null 2>&1 && return
+    "$bin" healthcheck --url "http://127.0.0.1:$port/healthz" >/dev/null 2>&1 && return
     sleep 0.1
   done
   echo "the server did not start" >&2

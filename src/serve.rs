@@ -309,6 +309,9 @@ impl ConnectionSettings {
 /// client still sends, so that it reads our answer rather than a reset.
 const LINGER: Duration = Duration::from_secs(2);
 
+/// A lingering client quiet for this long has stopped sending.
+const LINGER_QUIET: Duration = Duration::from_millis(500);
+
 /// Accepts until `stop`, then lets the open connections finish for at most
 /// the drain timeout and drops the rest.
 async fn accept_loop(
@@ -419,14 +422,18 @@ async fn linger_close(mut stream: tokio::net::TcpStream) {
         return;
     }
     let mut buf = vec![0u8; 16 * 1024];
-    let _ = tokio::time::timeout(LINGER, async {
-        while let Ok(n) = stream.read(&mut buf).await {
-            if n == 0 {
-                break;
-            }
+    let give_up = tokio::time::Instant::now() + LINGER;
+    // Until the client closes, goes quiet, or the linger is over.
+    while let Ok(Ok(n)) = tokio::time::timeout(
+        LINGER_QUIET.min(give_up.saturating_duration_since(tokio::time::Instant::now())),
+        stream.read(&mut buf),
+    )
+    .await
+    {
+        if n == 0 {
+            break;
         }
-    })
-    .await;
+    }
 }
 
 /// A stream whose writes fail when they make no progress for `timeout`: a

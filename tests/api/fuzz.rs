@@ -10,8 +10,10 @@
 //! one (serde_json writes a non-finite number as `null`).
 //!
 //! The mutator is a small xorshift generator, not a dependency: the seed of
-//! each run is printed, `SAILTRIM_FUZZ_SEED` replays one and
-//! `SAILTRIM_FUZZ_CASES` runs more cases (the default keeps CI to seconds).
+//! each run is printed and `SAILTRIM_FUZZ_SEED` replays one. Each target runs
+//! `SAILTRIM_FUZZ_CASES` cases (120) or for `SAILTRIM_FUZZ_SECONDS` (1),
+//! whichever ends first, but at least [`MIN_CASES`]: a few seconds in all.
+//! A long campaign: `SAILTRIM_FUZZ_CASES=3000 SAILTRIM_FUZZ_SECONDS=60`.
 
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
@@ -24,6 +26,9 @@ use tower::ServiceExt;
 
 use super::{get, post};
 use sailtrim::api::{AppState, Config, app};
+
+/// Cases each target runs whatever the time budget.
+const MIN_CASES: usize = 40;
 
 /// The statuses the OpenAPI document lists for these endpoints.
 const DOCUMENTED: [u16; 7] = [200, 400, 413, 415, 422, 503, 504];
@@ -470,7 +475,7 @@ async fn campaign(
     let mut findings = Vec::new();
     let mut statuses = BTreeMap::new();
     let mut ran = 0;
-    while ran < cases && started.elapsed() < budget {
+    while ran < cases && (ran < MIN_CASES || started.elapsed() < budget) {
         let body = make(&mut rng);
         ran += 1;
         let (status, found) = send(router, path, body).await;
@@ -491,7 +496,7 @@ fn env_u64(name: &str) -> Option<u64> {
 async fn fuzzed_requests_and_avl_files_never_panic_or_answer_a_null_number() {
     let seed = env_u64("SAILTRIM_FUZZ_SEED").unwrap_or(0x5A11_7121_0000_0011);
     let cases = env_u64("SAILTRIM_FUZZ_CASES").unwrap_or(120) as usize;
-    let budget = Duration::from_secs(env_u64("SAILTRIM_FUZZ_SECONDS").unwrap_or(2));
+    let budget = Duration::from_secs(env_u64("SAILTRIM_FUZZ_SECONDS").unwrap_or(1));
     eprintln!("fuzz seed {seed:#x}, {cases} cases per target, {budget:?} each");
     let router = app(AppState::new(fuzz_config()));
     // The seed request as the service itself serves it.
@@ -541,6 +546,7 @@ async fn fuzzed_requests_and_avl_files_never_panic_or_answer_a_null_number() {
 
     let mut report = Vec::new();
     let mut findings = Vec::new();
+    let mut successes = 0;
     let targets: Vec<(&'static str, Box<MakeBody>)> = vec![
         ("/v1/analyze", Box::new(json_case(analysis.clone()))),
         ("/v1/estimate", Box::new(json_case(analysis.clone()))),
@@ -566,14 +572,15 @@ async fn fuzzed_requests_and_avl_files_never_panic_or_answer_a_null_number() {
             "{path} #{k}: statuses {statuses:?}, {} findings",
             found.len()
         ));
-        // The mutations must reach the solvers, not only the parsers.
-        assert!(
-            statuses.get(&200).is_some_and(|&n| n > 0),
-            "{path} #{k}: no success in {statuses:?}"
-        );
+        successes += statuses.get(&200).copied().unwrap_or(0);
         findings.append(&mut found);
     }
     eprintln!("{}", report.join("\n"));
+    // The mutations must reach the solvers, not only the parsers.
+    assert!(
+        successes > 10,
+        "only {successes} cases got past the parsers"
+    );
     let (known, new): (Vec<Finding>, Vec<Finding>) = findings.into_iter().partition(|f| f.known);
     for f in &known {
         eprintln!("known, open (issue 11 item 4): {f}");

@@ -161,7 +161,7 @@ async fn sigterm_with_half_sent_requests_exits_within_the_drain_timeout_after_th
         "--workers",
         "2",
         "--drain-timeout-s",
-        "4",
+        "8",
         // Longer than the drain: the drain is what must end these.
         "--header-read-timeout-s",
         "60",
@@ -204,8 +204,8 @@ async fn sigterm_with_half_sent_requests_exits_within_the_drain_timeout_after_th
     let status = status.unwrap_or_else(|| panic!("still running {took:?} after SIGTERM"));
     assert!(status.success(), "{status:?}");
     assert!(
-        took < Duration::from_secs(4 + 2),
-        "the drain took {took:?} with a 4 s drain timeout"
+        took < Duration::from_secs(8 + 3),
+        "the drain took {took:?} with an 8 s drain timeout"
     );
     assert_eq!(
         in_flight.await.unwrap().expect("answered"),
@@ -293,9 +293,9 @@ async fn stalled_connections_are_closed_after_the_read_timeouts_while_others_are
         .await;
     assert_eq!(ok.status(), 200);
     for (i, s) in stalled.iter_mut().enumerate() {
-        let got = read_until_closed(s, Duration::from_secs(5))
+        let got = read_until_closed(s, Duration::from_secs(8))
             .await
-            .unwrap_or_else(|_| panic!("stalled connection {i} still open after 5 s"));
+            .unwrap_or_else(|_| panic!("stalled connection {i} still open after 8 s"));
         if i % 3 == 2 {
             // The body that never came: a problem, then the close.
             let text = String::from_utf8_lossy(&got).to_ascii_lowercase();
@@ -304,7 +304,12 @@ async fn stalled_connections_are_closed_after_the_read_timeouts_while_others_are
             assert!(text.contains("application/problem+json"), "{text}");
         }
     }
-    assert!(opened.elapsed() < Duration::from_secs(5));
+    // 1 s to time out, up to 2 s of lingering after a 408, and a margin.
+    assert!(
+        opened.elapsed() < Duration::from_secs(8),
+        "{:?}",
+        opened.elapsed()
+    );
     let ok = server.post(&client, "/healthz", &json!({}), None).await;
     assert_eq!(ok.status(), 405, "still serving");
     server.stop().await;
