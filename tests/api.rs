@@ -486,6 +486,10 @@ async fn overload_gives_fast_503s_with_retry_after_and_nothing_else() {
     let server = start(Config {
         workers: 1,
         queue: 1,
+        // The queued heavy solve waits for the running one: on a loaded
+        // machine the two can pass the default 10 s, and a 504 is not what
+        // this test is about.
+        deadline_s: 60.0,
         ..Config::default()
     })
     .await;
