@@ -1,6 +1,7 @@
 //! The `sailtrim` binary: parses arguments, serves HTTP (the default) or
 //! runs a command, and maps failures to exit statuses (2: bad input, 3: no
-//! equilibrium, 1: the service could not run or is unhealthy).
+//! equilibrium, 4: past the deadline, 1: the service could not run or is
+//! unhealthy).
 
 use std::io::Write;
 use std::time::Duration;
@@ -13,7 +14,13 @@ use sailtrim::serve::{self, ServeArgs};
 fn main() {
     let cli = Cli::parse();
     match cli.command {
-        None => serve_blocking(ServeArgs::default()),
+        None => match ServeArgs::from_environment() {
+            Ok(args) => serve_blocking(args),
+            Err(e) => {
+                eprintln!("error: {e}");
+                std::process::exit(1);
+            }
+        },
         Some(Command::Serve(args)) => serve_blocking(args),
         Some(Command::Healthcheck { url, timeout_s }) => {
             match serve::healthcheck(&url, Duration::from_secs_f64(timeout_s.clamp(0.1, 60.0))) {
