@@ -387,6 +387,67 @@ async fn the_docs_page_is_served_without_the_internet() {
     assert!(b.len() > 100_000, "the vendored bundle is served");
 }
 
+#[tokio::test]
+async fn the_explorer_page_and_its_assets_are_served_with_their_content_types() {
+    let (s, h, b) = call(config(), get("/")).await;
+    assert_eq!(s, StatusCode::OK);
+    let header = |h: &axum::http::HeaderMap, name: header::HeaderName| {
+        h.get(name)
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_string()
+    };
+    assert_eq!(header(&h, header::CONTENT_TYPE), "text/html; charset=utf-8");
+    assert!(header(&h, header::CONTENT_SECURITY_POLICY).contains("connect-src 'self'"));
+    let page = String::from_utf8(b).expect("UTF-8 HTML");
+    // Every asset the page names is served from the binary, with its type.
+    let mut named = Vec::new();
+    for attr in ["src=\"", "href=\""] {
+        for (i, _) in page.match_indices(attr) {
+            let rest = &page[i + attr.len()..];
+            let url = &rest[..rest.find('"').expect("a closed attribute")];
+            if url.starts_with("/explorer/") && !named.contains(&url.to_string()) {
+                named.push(url.to_string());
+            }
+        }
+    }
+    named.sort();
+    assert_eq!(
+        named,
+        [
+            "/explorer/app.js",
+            "/explorer/charts.js",
+            "/explorer/icon.svg",
+            "/explorer/style.css"
+        ]
+    );
+    for (path, content_type) in [
+        ("/explorer/app.js", "text/javascript; charset=utf-8"),
+        ("/explorer/charts.js", "text/javascript; charset=utf-8"),
+        ("/explorer/style.css", "text/css; charset=utf-8"),
+        ("/explorer/icon.svg", "image/svg+xml"),
+    ] {
+        let (s, h, b) = call(config(), get(path)).await;
+        assert_eq!(s, StatusCode::OK, "{path}");
+        assert_eq!(header(&h, header::CONTENT_TYPE), content_type, "{path}");
+        assert_eq!(header(&h, header::X_CONTENT_TYPE_OPTIONS), "nosniff");
+        assert_eq!(header(&h, header::CACHE_CONTROL), "no-cache", "{path}");
+        assert!(b.len() > 100, "{path} has content");
+        // An unchanged asset revalidates to a 304 without a body.
+        let etag = header(&h, header::ETAG);
+        assert!(etag.starts_with('"') && etag.len() == 18, "{path}: {etag}");
+        let again = Request::get(path)
+            .header(header::IF_NONE_MATCH, &etag)
+            .body(Body::empty())
+            .expect("a request");
+        let (s, _, b) = call(config(), again).await;
+        assert_eq!(s, StatusCode::NOT_MODIFIED, "{path}");
+        assert!(b.is_empty());
+    }
+    let (s, _, _) = call(config(), get("/explorer/missing.js")).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+}
+
 #[test]
 fn the_committed_openapi_document_is_the_generated_one() {
     let committed = include_str!("../openapi/openapi.json");

@@ -1,6 +1,7 @@
 //! The HTTP service: routes, middleware, the solver pool and the OpenAPI
 //! contract. `app` builds the router so that tests drive it in-process.
 
+pub mod explorer;
 pub mod extract;
 pub mod metrics;
 pub mod openapi;
@@ -166,6 +167,7 @@ pub fn app(state: AppState) -> Router {
         .route("/metrics", get(routes::metrics_text))
         .with_state(state)
         .merge(SwaggerUi::new("/docs").url("/openapi.json", openapi::ApiDoc::openapi()))
+        .merge(explorer::routes())
         .fallback(|uri: axum::http::Uri| async move { Problem::not_found(uri.path()) })
         .method_not_allowed_fallback(|| async {
             Problem::new(
