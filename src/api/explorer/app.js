@@ -951,6 +951,7 @@
       ["Balloon mass", qNode(st.balloon_mass_kg, "kg")],
       ["Dynamic pressure", qNode(st.dynamic_pressure_pa, "Pa")],
       ["Airspeed", qNode(st.airspeed_mps, "m/s")],
+      ["Tether tension", qNode(g.tether_tension_n, "N")],
       ["Tether from vertical", qNode(st.tether_inclination_deg, "\u00b0", { dec: 2 })],
       ["Sail offset along / across", h("span", {}, qNode(st.sail_offset_m[0], "m", { sig: 4 }), " / ", qNode(st.sail_offset_m[1], "m", { sig: 4 }))],
       ["Chord Reynolds number", qNode(st.chord_reynolds_number, "", { sig: 3 })],
@@ -1008,7 +1009,6 @@
       ["Largest scaled residual", fmt(r.solver.residual_norm, { sig: 2, exp: true })],
       ["Continuation steps", String(r.solver.continuation_steps)],
       ["Equation evaluations", String(r.solver.evaluations)],
-      ["Tether tension", qNode(g.tether_tension_n, "N")],
     ]);
 
     drawSpanLoading(r, request);
