@@ -2,6 +2,7 @@
 //! contract. `app` builds the router so that tests drive it in-process;
 //! `metrics_app` is the router of a separate metrics listener.
 
+pub mod explorer;
 pub mod extract;
 pub mod metrics;
 pub mod openapi;
@@ -256,6 +257,7 @@ pub fn app(state: AppState) -> Router {
     let api = api
         .with_state(state)
         .merge(SwaggerUi::new("/docs").url("/openapi.json", openapi::ApiDoc::openapi()))
+        .merge(explorer::routes())
         .fallback(|uri: axum::http::Uri| async move { Problem::not_found(uri.path()) })
         .method_not_allowed_fallback(|| async {
             Problem::of(
