@@ -22,7 +22,7 @@ mod rows;
 mod system;
 
 pub use evaluate::{AeroResult, Coefficients, Derivatives, Sensitivity, StripLoad};
-pub use system::{Lu, PhaseTimes, VlmSystem, assemble_influence_matrix};
+pub use system::{Budget, Lu, PhaseTimes, VlmSystem, assemble_influence_matrix};
 
 /// A flow condition for the lattice.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -64,4 +64,8 @@ pub enum VlmError {
         residual: f64,
         iterations: usize,
     },
+    #[error("building the vortex-lattice system ran past its deadline")]
+    DeadlineExceeded,
+    #[error("building the vortex-lattice system was cancelled")]
+    Cancelled,
 }

@@ -1,14 +1,19 @@
 //! Row kernels: the velocity that every horseshoe of the lattice induces at
-//! one point, for the influence matrix and the bound-midpoint velocities.
+//! one point, as the normal wash of a row of the influence matrix or as the
+//! three velocity components at a bound midpoint.
 //!
 //! The horseshoes are held as structure-of-arrays and the loops are written
 //! without branches (a degenerate configuration is masked by a select, not
-//! skipped), so that the compiler vectorises them; each kernel is compiled
-//! for AVX-512 and AVX2 as well as the baseline and picked at run time. The
-//! arithmetic is that of [`super::kernel`], which stays the readable reference
-//! and is checked against these rows in the tests.
+//! skipped), so that the compiler vectorises them. They run inside
+//! [`pulp::Arch::dispatch`], which compiles them for AVX-512 (pulp's x86-v4:
+//! AVX-512 F/BW/CD/DQ/VL, what Skylake-X and later have), AVX2 + FMA, or the
+//! baseline, and picks the best the processor has at run time.
+//! (`multiversion`, used before, adds Ice Lake's AVX-512 extensions to any
+//! AVX-512 target, so a processor without VBMI or GFNI ran its AVX2 code.)
+//! The arithmetic is that of [`super::kernel`], which stays the readable
+//! reference and is checked against these rows in the tests.
 
-use multiversion::multiversion;
+use pulp::{Arch, Simd, WithSimd};
 
 use super::kernel::ON_LINE;
 use crate::geometry::mesh::Lattice;
@@ -34,24 +39,7 @@ pub(crate) struct Horseshoes {
     /// Panel ranges of the lattice's components (geometry surfaces).
     pub(crate) components: Vec<std::ops::Range<usize>>,
     inv_beta: f64,
-}
-
-/// Velocities (u, v, w) induced at one point by each horseshoe, per unit circulation.
-#[derive(Debug, Clone)]
-pub(crate) struct Row {
-    pub u: Vec<f64>,
-    pub v: Vec<f64>,
-    pub w: Vec<f64>,
-}
-
-impl Row {
-    pub(crate) fn new(n: usize) -> Row {
-        Row {
-            u: vec![0.0; n],
-            v: vec![0.0; n],
-            w: vec![0.0; n],
-        }
-    }
+    arch: Arch,
 }
 
 impl Horseshoes {
@@ -69,6 +57,7 @@ impl Horseshoes {
             core4: Vec::with_capacity(n),
             components: Vec::new(),
             inv_beta,
+            arch: Arch::new(),
         };
         for p in &lattice.panels {
             let (a, b) = (p.bound_a, p.bound_b);
@@ -97,17 +86,50 @@ impl Horseshoes {
         h
     }
 
-    /// Velocities at `p` from every horseshoe; `own` is the component the
-    /// point belongs to (no core there, AVL's cores elsewhere).
-    pub(crate) fn row(&self, p: Vec3, own: usize, out: &mut Row) {
+    /// The component (index into [`Horseshoes::components`]) of every panel.
+    pub(crate) fn component_of_each_panel(&self) -> Vec<usize> {
+        let n = self.components.last().map_or(0, |r| r.end);
+        let mut own = vec![0; n];
+        for (c, r) in self.components.iter().enumerate() {
+            own[r.clone()].iter_mut().for_each(|o| *o = c);
+        }
+        own
+    }
+
+    /// The normal wash `v·n` at `p` from every horseshoe, into `out`; `own`
+    /// is the component the point belongs to (no core there, AVL's cores
+    /// elsewhere).
+    pub(crate) fn normal_wash(&self, p: Vec3, normal: Vec3, own: usize, out: &mut [f64]) {
+        // The x-velocity comes back from Prandtl–Glauert coordinates times 1/β.
+        let n = [normal.x * self.inv_beta, normal.y, normal.z];
+        self.each_component(p, own, |kernel| {
+            let r = kernel.range.clone();
+            self.arch.dispatch(Rows {
+                kernel,
+                out: Out::Normal(n, &mut out[r]),
+            })
+        });
+    }
+
+    /// The velocities (u, v, w) at `p` from every horseshoe, per unit circulation.
+    pub(crate) fn velocities(&self, p: Vec3, own: usize, out: [&mut [f64]; 3]) {
+        let [u, v, w] = out;
+        self.each_component(p, own, |kernel| {
+            let r = kernel.range.clone();
+            self.arch.dispatch(Rows {
+                kernel,
+                out: Out::Velocity(
+                    self.inv_beta,
+                    [&mut u[r.clone()], &mut v[r.clone()], &mut w[r]],
+                ),
+            })
+        });
+    }
+
+    fn each_component(&self, p: Vec3, own: usize, mut run: impl FnMut(Kernel<'_>)) {
         let p = [p.x * self.inv_beta, p.y, p.z];
         for (c, range) in self.components.iter().enumerate() {
             let r = range.clone();
-            let (u, v, w) = (
-                &mut out.u[r.clone()],
-                &mut out.v[r.clone()],
-                &mut out.w[r.clone()],
-            );
             let a = [
                 &self.ax[r.clone()],
                 &self.ay[r.clone()],
@@ -118,154 +140,196 @@ impl Horseshoes {
                 &self.by[r.clone()],
                 &self.bz[r.clone()],
             ];
-            if c == own {
-                exact(
-                    p,
-                    a,
-                    b,
-                    [&self.eps2[r.clone()], &self.cross_eps[r]],
-                    [u, v, w],
-                );
+            let form = if c == own {
+                Form::Exact {
+                    eps2: &self.eps2[r.clone()],
+                    cross_eps: &self.cross_eps[r.clone()],
+                }
             } else {
-                cored(p, a, b, &self.core4[r], [u, v, w]);
+                Form::Cored {
+                    core4: &self.core4[r.clone()],
+                }
+            };
+            run(Kernel {
+                p,
+                a,
+                b,
+                form,
+                range: r,
+            });
+        }
+    }
+}
+
+/// The horseshoes of one component seen from one point.
+struct Kernel<'a> {
+    p: [f64; 3],
+    a: [&'a [f64]; 3],
+    b: [&'a [f64]; 3],
+    form: Form<'a>,
+    range: std::ops::Range<usize>,
+}
+
+/// The point's own surface (no core, on-line tolerances) or another's (AVL's core).
+#[derive(Clone, Copy)]
+enum Form<'a> {
+    Exact {
+        eps2: &'a [f64],
+        cross_eps: &'a [f64],
+    },
+    Cored {
+        core4: &'a [f64],
+    },
+}
+
+/// What a row writes: the normal wash with the (x-scaled) normal, or the
+/// three components with the x-velocity scale 1/β.
+enum Out<'a> {
+    Normal([f64; 3], &'a mut [f64]),
+    Velocity(f64, [&'a mut [f64]; 3]),
+}
+
+struct Rows<'a> {
+    kernel: Kernel<'a>,
+    out: Out<'a>,
+}
+
+impl WithSimd for Rows<'_> {
+    type Output = ();
+
+    // Inlined into pulp's target-feature functions, so the loops below are
+    // vectorised for the instruction set dispatched to. Each loop calls the
+    // kernel directly: a closure stayed an out-of-line scalar call per
+    // horseshoe, at twice the time of the AVX2 code it replaced.
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) -> Self::Output {
+        let Kernel { p, a, b, form, .. } = self.kernel;
+        macro_rules! rows {
+            ($n:expr, |$j:ident| $kernel:expr) => {{
+                let n = $n;
+                match self.out {
+                    Out::Normal(nrm, wash) => {
+                        for ($j, o) in wash[..n].iter_mut().enumerate() {
+                            let [u, v, w] = $kernel;
+                            *o = u * nrm[0] + v * nrm[1] + w * nrm[2];
+                        }
+                    }
+                    Out::Velocity(inv_beta, [ou, ov, ow]) => {
+                        let (ou, ov, ow) = (&mut ou[..n], &mut ov[..n], &mut ow[..n]);
+                        for $j in 0..n {
+                            let [u, v, w] = $kernel;
+                            ou[$j] = u * inv_beta;
+                            ov[$j] = v;
+                            ow[$j] = w;
+                        }
+                    }
+                }
+            }};
+        }
+        match form {
+            Form::Exact { eps2, cross_eps } => {
+                let n = eps2.len();
+                let (eps2, cross_eps) = (&eps2[..n], &cross_eps[..n]);
+                let a = [&a[0][..n], &a[1][..n], &a[2][..n]];
+                let b = [&b[0][..n], &b[1][..n], &b[2][..n]];
+                rows!(n, |j| exact(p, a, b, eps2[j], cross_eps[j], j))
             }
-            for x in out.u[range.clone()].iter_mut() {
-                *x *= self.inv_beta;
+            Form::Cored { core4 } => {
+                let n = core4.len();
+                let a = [&a[0][..n], &a[1][..n], &a[2][..n]];
+                let b = [&b[0][..n], &b[1][..n], &b[2][..n]];
+                rows!(n, |j| cored(p, a, b, core4[j], j))
             }
         }
     }
 }
 
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
+/// [`super::kernel::horseshoe`] for horseshoe `j` (times 4π, x unscaled).
+#[inline(always)]
 fn exact(
     p: [f64; 3],
     a: [&[f64]; 3],
     b: [&[f64]; 3],
-    tolerances: [&[f64]; 2],
-    out: [&mut [f64]; 3],
-) {
-    let [eps2, cross_eps] = tolerances;
-    let n = eps2.len();
-    let cross_eps = &cross_eps[..n];
-    let [ax, ay, az] = a;
-    let [bx, by, bz] = b;
-    let (ax, ay, az, bx, by, bz) = (&ax[..n], &ay[..n], &az[..n], &bx[..n], &by[..n], &bz[..n]);
-    let [ou, ov, ow] = out;
-    let (ou, ov, ow) = (&mut ou[..n], &mut ov[..n], &mut ow[..n]);
-    for j in 0..n {
-        let (rax, ray, raz) = (p[0] - ax[j], p[1] - ay[j], p[2] - az[j]);
-        let (rbx, rby, rbz) = (p[0] - bx[j], p[1] - by[j], p[2] - bz[j]);
-        let na = (rax * rax + ray * ray + raz * raz).sqrt();
-        let nb = (rbx * rbx + rby * rby + rbz * rbz).sqrt();
-        let cx = ray * rbz - raz * rby;
-        let cy = raz * rbx - rax * rbz;
-        let cz = rax * rby - ray * rbx;
-        let cross2 = cx * cx + cy * cy + cz * cz;
-        let dot = rax * rbx + ray * rby + raz * rbz;
-        let perp_a = ray * ray + raz * raz;
-        let perp_b = rby * rby + rbz * rbz;
-        let bound_ok = cross2 > cross_eps[j];
-        let (leg_a_ok, leg_b_ok) = (perp_a > eps2[j], perp_b > eps2[j]);
-        // One division for the three factors: with d_b = |a||b|(|a||b| + a·b),
-        // d_a = |a|·perp_a and d_bb = |b|·perp_b (each kept away from zero
-        // where its term is masked anyway), 1/(d_b·d_a·d_bb) gives all three.
-        let d_bound = if bound_ok {
-            na * nb * (na * nb + dot)
-        } else {
-            1.0
-        };
-        let d_a = na * if leg_a_ok { perp_a } else { 1.0 };
-        let d_b = nb * if leg_b_ok { perp_b } else { 1.0 };
-        let inv = 1.0 / (d_bound * d_a * d_b);
-        let fbound = if bound_ok {
-            (na + nb) * d_a * d_b * inv
-        } else {
-            0.0
-        };
-        let fa = if leg_a_ok {
-            (na + rax) * d_bound * d_b * inv
-        } else {
-            0.0
-        };
-        let fb = if leg_b_ok {
-            (nb + rbx) * d_bound * d_a * inv
-        } else {
-            0.0
-        };
-        ou[j] = cx * fbound * INV_FOUR_PI;
-        ov[j] = (cy * fbound - rbz * fb + raz * fa) * INV_FOUR_PI;
-        ow[j] = (cz * fbound + rby * fb - ray * fa) * INV_FOUR_PI;
-    }
+    eps2: f64,
+    cross_eps: f64,
+    j: usize,
+) -> [f64; 3] {
+    let (rax, ray, raz) = (p[0] - a[0][j], p[1] - a[1][j], p[2] - a[2][j]);
+    let (rbx, rby, rbz) = (p[0] - b[0][j], p[1] - b[1][j], p[2] - b[2][j]);
+    let na = (rax * rax + ray * ray + raz * raz).sqrt();
+    let nb = (rbx * rbx + rby * rby + rbz * rbz).sqrt();
+    let cx = ray * rbz - raz * rby;
+    let cy = raz * rbx - rax * rbz;
+    let cz = rax * rby - ray * rbx;
+    let cross2 = cx * cx + cy * cy + cz * cz;
+    let dot = rax * rbx + ray * rby + raz * rbz;
+    let perp_a = ray * ray + raz * raz;
+    let perp_b = rby * rby + rbz * rbz;
+    let bound_ok = cross2 > cross_eps;
+    let (leg_a_ok, leg_b_ok) = (perp_a > eps2, perp_b > eps2);
+    // One division for the three factors: with d_b = |a||b|(|a||b| + a·b),
+    // d_a = |a|·perp_a and d_bb = |b|·perp_b (each kept away from zero
+    // where its term is masked anyway), 1/(d_b·d_a·d_bb) gives all three.
+    let d_bound = if bound_ok {
+        na * nb * (na * nb + dot)
+    } else {
+        1.0
+    };
+    let d_a = na * if leg_a_ok { perp_a } else { 1.0 };
+    let d_b = nb * if leg_b_ok { perp_b } else { 1.0 };
+    let inv = 1.0 / (d_bound * d_a * d_b);
+    let fbound = if bound_ok {
+        (na + nb) * d_a * d_b * inv
+    } else {
+        0.0
+    };
+    let fa = if leg_a_ok {
+        (na + rax) * d_bound * d_b * inv
+    } else {
+        0.0
+    };
+    let fb = if leg_b_ok {
+        (nb + rbx) * d_bound * d_a * inv
+    } else {
+        0.0
+    };
+    [
+        cx * fbound * INV_FOUR_PI,
+        (cy * fbound - rbz * fb + raz * fa) * INV_FOUR_PI,
+        (cz * fbound + rby * fb - ray * fa) * INV_FOUR_PI,
+    ]
 }
 
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
-fn cored(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], core4: &[f64], out: [&mut [f64]; 3]) {
-    let n = core4.len();
-    let [ax, ay, az] = a;
-    let [bx, by, bz] = b;
-    let (ax, ay, az, bx, by, bz) = (&ax[..n], &ay[..n], &az[..n], &bx[..n], &by[..n], &bz[..n]);
-    let [ou, ov, ow] = out;
-    let (ou, ov, ow) = (&mut ou[..n], &mut ov[..n], &mut ow[..n]);
-    for j in 0..n {
-        let c4 = core4[j];
-        let (rax, ray, raz) = (p[0] - ax[j], p[1] - ay[j], p[2] - az[j]);
-        let (rbx, rby, rbz) = (p[0] - bx[j], p[1] - by[j], p[2] - bz[j]);
-        let asq = rax * rax + ray * ray + raz * raz;
-        let bsq = rbx * rbx + rby * rby + rbz * rbz;
-        let na = asq.sqrt();
-        let nb = bsq.sqrt();
-        let cx = ray * rbz - raz * rby;
-        let cy = raz * rbx - rax * rbz;
-        let cz = rax * rby - ray * rbx;
-        let cross2 = cx * cx + cy * cy + cz * cz;
-        let adb = rax * rbx + ray * rby + raz * rbz;
-        let lsq = asq + bsq - 2.0 * adb;
-        let t = ((bsq - adb) / (bsq * bsq + c4).sqrt().sqrt()
-            + (asq - adb) / (asq * asq + c4).sqrt().sqrt())
-            / (cross2 * cross2 + lsq * lsq * c4).sqrt();
-        let t = if cross2 > 0.0 { t } else { 0.0 };
-        let perp_a = ray * ray + raz * raz;
-        let perp_b = rby * rby + rbz * rbz;
-        let fa = (1.0 + rax / na) / (perp_a * perp_a + c4).sqrt();
-        let fa = if na > 0.0 { fa } else { 0.0 };
-        let fb = (1.0 + rbx / nb) / (perp_b * perp_b + c4).sqrt();
-        let fb = if nb > 0.0 { fb } else { 0.0 };
-        ou[j] = cx * t * INV_FOUR_PI;
-        ov[j] = (cy * t - rbz * fb + raz * fa) * INV_FOUR_PI;
-        ow[j] = (cz * t + rby * fb - ray * fa) * INV_FOUR_PI;
-    }
-}
-
-/// The three dot products of `u`, `v`, `w` with `g` in one pass over `g`.
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
-pub(crate) fn dot3(u: &[f64], v: &[f64], w: &[f64], g: &[f64]) -> [f64; 3] {
-    let n = g.len().min(u.len()).min(v.len()).min(w.len());
-    let (u, v, w, g) = (&u[..n], &v[..n], &w[..n], &g[..n]);
-    let mut acc = [[0.0f64; 8]; 3];
-    let chunks = n / 8;
-    let lanes = u
-        .chunks_exact(8)
-        .zip(v.chunks_exact(8))
-        .zip(w.chunks_exact(8))
-        .zip(g.chunks_exact(8));
-    for (((cu, cv), cw), cg) in lanes {
-        for l in 0..8 {
-            acc[0][l] += cu[l] * cg[l];
-            acc[1][l] += cv[l] * cg[l];
-            acc[2][l] += cw[l] * cg[l];
-        }
-    }
-    let mut out = [
-        acc[0].iter().sum::<f64>(),
-        acc[1].iter().sum::<f64>(),
-        acc[2].iter().sum::<f64>(),
-    ];
-    for j in chunks * 8..n {
-        out[0] += u[j] * g[j];
-        out[1] += v[j] * g[j];
-        out[2] += w[j] * g[j];
-    }
-    out
+/// [`super::kernel::horseshoe_cored`] for horseshoe `j` (x unscaled).
+#[inline(always)]
+fn cored(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], c4: f64, j: usize) -> [f64; 3] {
+    let (rax, ray, raz) = (p[0] - a[0][j], p[1] - a[1][j], p[2] - a[2][j]);
+    let (rbx, rby, rbz) = (p[0] - b[0][j], p[1] - b[1][j], p[2] - b[2][j]);
+    let asq = rax * rax + ray * ray + raz * raz;
+    let bsq = rbx * rbx + rby * rby + rbz * rbz;
+    let na = asq.sqrt();
+    let nb = bsq.sqrt();
+    let cx = ray * rbz - raz * rby;
+    let cy = raz * rbx - rax * rbz;
+    let cz = rax * rby - ray * rbx;
+    let cross2 = cx * cx + cy * cy + cz * cz;
+    let adb = rax * rbx + ray * rby + raz * rbz;
+    let lsq = asq + bsq - 2.0 * adb;
+    let t = ((bsq - adb) / (bsq * bsq + c4).sqrt().sqrt()
+        + (asq - adb) / (asq * asq + c4).sqrt().sqrt())
+        / (cross2 * cross2 + lsq * lsq * c4).sqrt();
+    let t = if cross2 > 0.0 { t } else { 0.0 };
+    let perp_a = ray * ray + raz * raz;
+    let perp_b = rby * rby + rbz * rbz;
+    let fa = (1.0 + rax / na) / (perp_a * perp_a + c4).sqrt();
+    let fa = if na > 0.0 { fa } else { 0.0 };
+    let fb = (1.0 + rbx / nb) / (perp_b * perp_b + c4).sqrt();
+    let fb = if nb > 0.0 { fb } else { 0.0 };
+    [
+        cx * t * INV_FOUR_PI,
+        (cy * t - rbz * fb + raz * fa) * INV_FOUR_PI,
+        (cz * t + rby * fb - ray * fa) * INV_FOUR_PI,
+    ]
 }
 
 #[cfg(test)]
@@ -306,58 +370,74 @@ mod tests {
         Lattice::new(&sail.to_geometry().unwrap(), &GeometryLimits::default()).unwrap()
     }
 
-    #[test]
-    fn the_vectorised_rows_equal_the_reference_kernels() {
-        let lattice = lattice();
-        for mach in [0.0, 0.5] {
-            let inv_beta = 1.0 / (1.0f64 - mach * mach).sqrt();
-            let h = Horseshoes::new(&lattice, inv_beta, 2.0);
-            assert_eq!(h.components.len(), 2);
-            let mut row = Row::new(lattice.panel_count());
-            // Control points and bound midpoints of both surfaces, and a point off the lattice.
-            let mut points: Vec<(Vec3, usize)> = Vec::new();
-            for (c, range) in h.components.iter().enumerate() {
-                for i in range.clone().step_by(7) {
-                    points.push((lattice.panels[i].control_point, c));
-                    points.push((lattice.panels[i].bound_midpoint(), c));
-                }
-            }
-            points.push((Vec3::new(2.0, 3.3, 0.7), 0));
-            for (p, own) in points {
-                h.row(p, own, &mut row);
-                for (c, range) in h.components.iter().enumerate() {
-                    for j in range.clone() {
-                        let panel = &lattice.panels[j];
-                        let expected = if c == own {
-                            horseshoe(p, panel.bound_a, panel.bound_b, inv_beta)
-                        } else {
-                            let width = lattice.strips[panel.strip].width_m;
-                            horseshoe_cored(p, panel.bound_a, panel.bound_b, inv_beta, 2.0 * width)
-                        };
-                        let got = Vec3::new(row.u[j], row.v[j], row.w[j]);
-                        assert!(
-                            (got - expected).norm() <= 1e-12 * (1.0 + expected.norm()),
-                            "panel {j} at {p:?}: {got:?} vs {expected:?}"
-                        );
-                    }
-                }
-            }
+    /// Every instruction set this processor has, and the baseline.
+    fn instruction_sets() -> Vec<Arch> {
+        let mut sets = vec![Arch::Scalar];
+        if let Some(v3) = pulp::x86::V3::try_new() {
+            sets.push(Arch::V3(v3));
         }
+        if let Some(v4) = pulp::x86::V4::try_new() {
+            sets.push(Arch::V4(v4));
+        }
+        sets
     }
 
     #[test]
-    fn the_fused_dot_products_equal_plain_sums() {
-        let n = 37;
-        let f = |k: usize, s: f64| {
-            (0..n)
-                .map(|j| ((j * k) as f64 * s).sin())
-                .collect::<Vec<_>>()
-        };
-        let (u, v, w, g) = (f(1, 0.3), f(2, 0.7), f(3, 1.1), f(5, 0.2));
-        let plain = |a: &[f64]| a.iter().zip(&g).map(|(x, y)| x * y).sum::<f64>();
-        let got = dot3(&u, &v, &w, &g);
-        for (d, e) in got.iter().zip([plain(&u), plain(&v), plain(&w)]) {
-            assert!((d - e).abs() < 1e-13);
+    fn the_vectorised_rows_equal_the_reference_kernels_on_every_instruction_set() {
+        let lattice = lattice();
+        let n = lattice.panel_count();
+        for arch in instruction_sets() {
+            for mach in [0.0, 0.5] {
+                let inv_beta = 1.0 / (1.0f64 - mach * mach).sqrt();
+                let mut h = Horseshoes::new(&lattice, inv_beta, 2.0);
+                h.arch = arch;
+                assert_eq!(h.components.len(), 2);
+                let (mut u, mut v, mut w, mut wash) =
+                    (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+                // Control points and bound midpoints of both surfaces, and a point off the lattice.
+                let mut points: Vec<(Vec3, usize)> = Vec::new();
+                for (c, range) in h.components.iter().enumerate() {
+                    for i in range.clone().step_by(7) {
+                        points.push((lattice.panels[i].control_point, c));
+                        points.push((lattice.panels[i].bound_midpoint(), c));
+                    }
+                }
+                points.push((Vec3::new(2.0, 3.3, 0.7), 0));
+                let normal = Vec3::new(0.1, -0.2, 0.9).normalize();
+                for (p, own) in points {
+                    h.velocities(p, own, [&mut u, &mut v, &mut w]);
+                    h.normal_wash(p, normal, own, &mut wash);
+                    for (c, range) in h.components.iter().enumerate() {
+                        for j in range.clone() {
+                            let panel = &lattice.panels[j];
+                            let expected = if c == own {
+                                horseshoe(p, panel.bound_a, panel.bound_b, inv_beta)
+                            } else {
+                                let width = lattice.strips[panel.strip].width_m;
+                                horseshoe_cored(
+                                    p,
+                                    panel.bound_a,
+                                    panel.bound_b,
+                                    inv_beta,
+                                    2.0 * width,
+                                )
+                            };
+                            let got = Vec3::new(u[j], v[j], w[j]);
+                            let tolerance = 1e-12 * (1.0 + expected.norm());
+                            assert!(
+                                (got - expected).norm() <= tolerance,
+                                "{arch:?}, panel {j} at {p:?}: {got:?} vs {expected:?}"
+                            );
+                            assert!(
+                                (wash[j] - expected.dot(&normal)).abs() <= tolerance,
+                                "{arch:?}, panel {j} at {p:?}: wash {} vs {}",
+                                wash[j],
+                                expected.dot(&normal)
+                            );
+                        }
+                    }
+                }
+            }
         }
     }
 }

@@ -1,21 +1,37 @@
 //! The factored vortex-lattice system of one lattice at one Mach number:
 //! influence matrix, LU factors, unit circulation solutions, and the induced
-//! velocities those solutions cause at the bound-vortex midpoints.
+//! velocities those solutions cause at the bound-vortex midpoints; and the
+//! [`Budget`] (deadline, cancellation) that building one may be given.
 //!
 //! The circulation is linear in the freestream and body rates, and (with
 //! AVL's linearised control normals) in each control deflection times those:
 //! `Γ = Σₖ cₖ·Gₖ + Σ_c δ_c Σₖ cₖ·G_{c,k}` with `c = (u, v, w, p, q, r)`.
 //! So the `6·(1 + controls)` unit solutions are computed once and every
 //! condition afterwards costs O(N).
+//!
+//! Where the time goes (N panels, U unit solutions): the kernels are
+//! 2·N² horseshoe evaluations (the influence matrix at the control points,
+//! the velocities at the bound midpoints), the LU ⅔·N³ flop, the unit solves
+//! 2·U·N² and the midpoint velocities of the unit solutions 6·U·N², the last
+//! a matrix product. The LU is blocked (faer's kernels on each panel of
+//! columns and on the trailing update) so that the budget is checked between
+//! blocks; the kernels check it every few rows.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
+use faer::linalg::matmul::matmul;
+use faer::linalg::triangular_solve::solve_unit_lower_triangular_in_place;
 use faer::perm::PermRef;
-use faer::{Mat, Par};
+use faer::reborrow::{Reborrow, ReborrowMut};
+use faer::{Accum, Mat, MatRef, Par};
 
 use super::VlmError;
 use super::kernel::trefftz_vortex;
-use super::rows::{Horseshoes, Row, dot3};
+use super::rows::Horseshoes;
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 
@@ -43,59 +59,136 @@ pub struct VlmSystem {
 /// Timings of the phases of [`VlmSystem::new`], for benches and logs.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct PhaseTimes {
+    /// The influence matrix (N² horseshoe evaluations).
     pub assembly_s: f64,
     pub factorization_s: f64,
     pub unit_solves_s: f64,
+    /// The midpoint velocities of the unit solutions (N² horseshoe
+    /// evaluations and a matrix product) and the Trefftz plane.
     pub induced_s: f64,
 }
+
+impl PhaseTimes {
+    /// The Biot–Savart work: the influence matrix, the velocities at the
+    /// bound midpoints and the Trefftz plane.
+    pub fn kernels_s(&self) -> f64 {
+        self.assembly_s + self.induced_s
+    }
+}
+
+/// How long building a system may take, and a flag that cancels it. A
+/// blocking solve cannot be stopped from outside, so it checks these itself:
+/// every few rows of the kernels and between the blocks of the factorization.
+#[derive(Debug, Clone, Default)]
+pub struct Budget {
+    deadline: Option<Instant>,
+    cancel: Option<Arc<AtomicBool>>,
+}
+
+impl Budget {
+    /// No deadline, no cancellation.
+    pub fn unlimited() -> Budget {
+        Budget::default()
+    }
+
+    /// Gives up at `deadline`.
+    pub fn until(deadline: Instant) -> Budget {
+        Budget {
+            deadline: Some(deadline),
+            cancel: None,
+        }
+    }
+
+    /// Also gives up once `flag` is set (e.g. the client went away).
+    pub fn cancelled_by(mut self, flag: Arc<AtomicBool>) -> Budget {
+        self.cancel = Some(flag);
+        self
+    }
+
+    /// [`VlmError::DeadlineExceeded`] past the deadline, [`VlmError::Cancelled`] once cancelled.
+    pub fn check(&self) -> Result<(), VlmError> {
+        if self
+            .cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
+        {
+            return Err(VlmError::Cancelled);
+        }
+        if self.deadline.is_some_and(|d| Instant::now() >= d) {
+            return Err(VlmError::DeadlineExceeded);
+        }
+        Ok(())
+    }
+}
+
+/// Rows of the kernels between two looks at the budget: at 4 000 panels,
+/// 64 rows are about 3 ms.
+const ROWS_PER_CHECK: usize = 64;
 
 impl VlmSystem {
     /// Assembles and factors the system for `lattice` at Mach `mach` (0 ≤ M < 0.9).
     pub fn new(lattice: Lattice, mach: f64) -> Result<VlmSystem, VlmError> {
-        Self::with_times(lattice, mach).map(|(s, _)| s)
+        Self::new_with(lattice, mach, &Budget::unlimited())
+    }
+
+    /// As [`VlmSystem::new`], giving up with [`VlmError::DeadlineExceeded`]
+    /// (or [`VlmError::Cancelled`]) when `budget` runs out.
+    pub fn new_with(lattice: Lattice, mach: f64, budget: &Budget) -> Result<VlmSystem, VlmError> {
+        Self::build(lattice, mach, budget).map(|(s, _)| s)
     }
 
     /// As [`VlmSystem::new`], also reporting how long each phase took.
     pub fn with_times(lattice: Lattice, mach: f64) -> Result<(VlmSystem, PhaseTimes), VlmError> {
+        Self::build(lattice, mach, &Budget::unlimited())
+    }
+
+    /// As [`VlmSystem::new_with`], also reporting how long each phase took.
+    pub fn build(
+        lattice: Lattice,
+        mach: f64,
+        budget: &Budget,
+    ) -> Result<(VlmSystem, PhaseTimes), VlmError> {
         if !(0.0..0.9).contains(&mach) {
             return Err(VlmError::MachOutOfRange { mach });
         }
+        budget.check()?;
         let inv_beta = 1.0 / (1.0 - mach * mach).sqrt();
         let mut times = PhaseTimes::default();
-        let clock = std::time::Instant::now();
-        let aic = influence_matrix(&lattice, inv_beta);
+        let clock = Instant::now();
+        let horseshoes = Horseshoes::new(&lattice, inv_beta, CORE_PER_STRIP_WIDTH);
+        let own = horseshoes.component_of_each_panel();
+        let aic = influence_matrix(&lattice, &horseshoes, &own, budget)?;
         times.assembly_s = clock.elapsed().as_secs_f64();
 
-        let clock = std::time::Instant::now();
+        let clock = Instant::now();
         // `aic` holds Aᵀ; its LU solves A·Γ = b by a transposed solve.
-        let lu = Lu::factor(aic)?;
+        let lu = Lu::factor_with(aic, budget)?;
         times.factorization_s = clock.elapsed().as_secs_f64();
 
-        let clock = std::time::Instant::now();
+        let clock = Instant::now();
         let rotation_center = lattice.reference.point_m;
         let mut rhs = unit_right_hand_sides(&lattice, rotation_center);
         lu.solve_transposed(&mut rhs);
+        drop(lu);
         let n = lattice.panel_count();
         let units = rhs.ncols();
         let mut gamma = vec![0.0; units * n];
-        for k in 0..units {
-            for i in 0..n {
-                gamma[k * n + i] = rhs[(i, k)];
-            }
+        for (k, g) in gamma.chunks_exact_mut(n.max(1)).enumerate().take(units) {
+            g.copy_from_slice(rhs.col_as_slice(k));
         }
         if gamma.iter().any(|g| !g.is_finite()) {
             return Err(VlmError::Singular);
         }
         times.unit_solves_s = clock.elapsed().as_secs_f64();
 
-        let clock = std::time::Instant::now();
+        let clock = Instant::now();
         let midpoints: Vec<Vec3> = lattice.panels.iter().map(|p| p.force_point()).collect();
         let bound_vectors: Vec<Vec3> = lattice
             .panels
             .iter()
             .map(|p| p.bound_b - p.bound_a)
             .collect();
-        let induced = induced_at_midpoints(&lattice, &midpoints, &gamma, units, inv_beta);
+        let induced = induced_at_midpoints(&horseshoes, &own, &midpoints, rhs.as_ref(), budget)?;
         let trefftz = trefftz_matrix(&lattice);
         times.induced_s = clock.elapsed().as_secs_f64();
         Ok((
@@ -136,36 +229,32 @@ pub(crate) const CORE_PER_STRIP_WIDTH: f64 = 2.0;
 /// normal velocity at control point `i` induced by unit horseshoe `j`.
 /// Public so that benches can time the assembly alone.
 pub fn assemble_influence_matrix(lattice: &Lattice) -> Mat<f64> {
-    influence_matrix(lattice, 1.0)
+    let horseshoes = Horseshoes::new(lattice, 1.0, CORE_PER_STRIP_WIDTH);
+    let own = horseshoes.component_of_each_panel();
+    match influence_matrix(lattice, &horseshoes, &own, &Budget::unlimited()) {
+        Ok(m) => m,
+        Err(_) => unreachable!("an unlimited budget never runs out"),
+    }
 }
 
-fn influence_matrix(lattice: &Lattice, inv_beta: f64) -> Mat<f64> {
+fn influence_matrix(
+    lattice: &Lattice,
+    horseshoes: &Horseshoes,
+    own: &[usize],
+    budget: &Budget,
+) -> Result<Mat<f64>, VlmError> {
     let panels = &lattice.panels;
     let n = panels.len();
-    let horseshoes = Horseshoes::new(lattice, inv_beta, CORE_PER_STRIP_WIDTH);
-    let own = component_indices(&horseshoes, n);
     // Row i of A (the normal wash at control point i) is column i of Aᵀ,
     // contiguous in faer's column-major storage: the system keeps Aᵀ.
     let mut at = Mat::<f64>::zeros(n, n);
-    let mut row = Row::new(n);
     for (i, p) in panels.iter().enumerate() {
-        horseshoes.row(p.control_point, own[i], &mut row);
-        let nrm = p.normal;
-        let col = at.col_mut(i);
-        for (j, a) in col.iter_mut().enumerate() {
-            *a = row.u[j] * nrm.x + row.v[j] * nrm.y + row.w[j] * nrm.z;
+        if i % ROWS_PER_CHECK == 0 {
+            budget.check()?;
         }
+        horseshoes.normal_wash(p.control_point, p.normal, own[i], at.col_as_slice_mut(i));
     }
-    at
-}
-
-/// The component (index into `Horseshoes::components`) of every panel.
-fn component_indices(horseshoes: &Horseshoes, n: usize) -> Vec<usize> {
-    let mut own = vec![0; n];
-    for (c, r) in horseshoes.components.iter().enumerate() {
-        own[r.clone()].iter_mut().for_each(|o| *o = c);
-    }
-    own
+    Ok(at)
 }
 
 /// LU factors with partial pivoting, computed in place in the matrix itself
@@ -178,9 +267,110 @@ pub struct Lu {
     perm_inverse: Vec<usize>,
 }
 
+/// Columns per panel of the blocked LU: wide enough that the trailing
+/// updates run at faer's matrix-product rate, narrow enough that a block of
+/// a 4 000-panel matrix (4000² × 128 × 2 flop) takes about 0.1 s.
+const LU_PANEL: usize = 128;
+/// Columns of the trailing update between two looks at the budget.
+const LU_UPDATE_COLUMNS: usize = 512;
+
 impl Lu {
     /// Factors `matrix` in place; a zero or vanishing pivot is [`VlmError::Singular`].
-    pub fn factor(mut matrix: Mat<f64>) -> Result<Lu, VlmError> {
+    pub fn factor(matrix: Mat<f64>) -> Result<Lu, VlmError> {
+        Self::factor_with(matrix, &Budget::unlimited())
+    }
+
+    /// As [`Lu::factor`], checking `budget` between blocks. Right-looking
+    /// and blocked: each panel of [`LU_PANEL`] columns is factored by faer
+    /// (pivoting over all rows below), its row swaps are applied to the
+    /// columns on both sides, then `U₁₂ = L₁₁⁻¹A₁₂` and `A₂₂ −= L₂₁U₁₂`.
+    pub fn factor_with(mut matrix: Mat<f64>, budget: &Budget) -> Result<Lu, VlmError> {
+        let n = matrix.nrows();
+        if matrix.ncols() != n {
+            return Err(VlmError::Singular);
+        }
+        // perm[i]: the row of the original matrix now at row i (faer's convention).
+        let mut perm: Vec<usize> = (0..n).collect();
+        let mut panel_perm = vec![0usize; n];
+        let mut panel_perm_inverse = vec![0usize; n];
+        let mut moved = vec![0.0f64; n];
+        let mut moved_rows = vec![0usize; n];
+        let scratch = factor::lu_in_place_scratch::<usize, f64>(
+            n,
+            LU_PANEL.min(n),
+            Par::Seq,
+            Default::default(),
+        );
+        let mut buffer = MemBuffer::new(scratch);
+        let mut k = 0;
+        while k < n {
+            budget.check()?;
+            let width = LU_PANEL.min(n - k);
+            let rows = n - k;
+            let (pp, ppi) = (&mut panel_perm[..rows], &mut panel_perm_inverse[..rows]);
+            factor::lu_in_place(
+                matrix.as_mut().submatrix_mut(k, k, rows, width),
+                pp,
+                ppi,
+                Par::Seq,
+                MemStack::new(&mut buffer),
+                Default::default(),
+            );
+            let pp = &panel_perm[..rows];
+            if pp.iter().enumerate().any(|(r, &p)| r != p) {
+                // The panel's row swaps, on the columns left and right of it.
+                for j in (0..k).chain(k + width..n) {
+                    let col = &mut matrix.col_as_slice_mut(j)[k..];
+                    for (m, &p) in moved.iter_mut().zip(pp) {
+                        *m = col[p];
+                    }
+                    col.copy_from_slice(&moved[..rows]);
+                }
+                for (m, &p) in moved_rows.iter_mut().zip(pp) {
+                    *m = perm[k + p];
+                }
+                perm[k..].copy_from_slice(&moved_rows[..rows]);
+            }
+            if k + width < n {
+                let (l11, mut a12, l21, mut a22) = matrix
+                    .as_mut()
+                    .submatrix_mut(k, k, rows, rows)
+                    .split_at_mut(width, width);
+                solve_unit_lower_triangular_in_place(l11.rb(), a12.rb_mut(), Par::Seq);
+                let rest = rows - width;
+                let mut c = 0;
+                while c < rest {
+                    budget.check()?;
+                    let w = LU_UPDATE_COLUMNS.min(rest - c);
+                    matmul(
+                        a22.rb_mut().subcols_mut(c, w),
+                        Accum::Add,
+                        l21.rb(),
+                        a12.rb().subcols(c, w),
+                        -1.0,
+                        Par::Seq,
+                    );
+                    c += w;
+                }
+            }
+            k += width;
+        }
+        check_pivots((0..n).map(|i| matrix[(i, i)]))?;
+        let mut perm_inverse = vec![0usize; n];
+        for (i, &p) in perm.iter().enumerate() {
+            perm_inverse[p] = i;
+        }
+        Ok(Lu {
+            factors: matrix,
+            perm,
+            perm_inverse,
+        })
+    }
+
+    /// Factors `matrix` in place with faer's own (recursive) LU, without
+    /// budget checks: the reference that [`Lu::factor_with`] is compared
+    /// with, in its tests and in the benches.
+    pub fn factor_unblocked(mut matrix: Mat<f64>) -> Result<Lu, VlmError> {
         let n = matrix.nrows();
         let mut perm = vec![0usize; n];
         let mut perm_inverse = vec![0usize; n];
@@ -212,6 +402,23 @@ impl Lu {
         let perm = PermRef::new_checked(&self.perm, &self.perm_inverse, n);
         let lu = self.factors.as_ref();
         solve::solve_transpose_in_place(
+            lu,
+            lu,
+            perm,
+            rhs.as_mut(),
+            Par::Seq,
+            MemStack::new(&mut buffer),
+        );
+    }
+
+    /// Solves `M·X = B` in place, where `M` is the factored matrix.
+    pub fn solve(&self, rhs: &mut Mat<f64>) {
+        let n = self.factors.nrows();
+        let scratch = solve::solve_in_place_scratch::<usize, f64>(n, rhs.ncols(), Par::Seq);
+        let mut buffer = MemBuffer::new(scratch);
+        let perm = PermRef::new_checked(&self.perm, &self.perm_inverse, n);
+        let lu = self.factors.as_ref();
+        solve::solve_in_place(
             lu,
             lu,
             perm,
@@ -267,28 +474,67 @@ fn unit_right_hand_sides(lattice: &Lattice, center: Vec3) -> Mat<f64> {
     })
 }
 
-/// Induced velocity at every bound midpoint for every unit solution.
+/// Midpoints whose velocity rows go into one matrix product.
+const MIDPOINTS_PER_PRODUCT: usize = 32;
+
+/// Induced velocity at every bound midpoint for every unit solution
+/// (`gamma`: N × units): for a block of midpoints, the rows of velocities
+/// per unit circulation of each horseshoe, times the unit circulations.
 fn induced_at_midpoints(
-    lattice: &Lattice,
+    horseshoes: &Horseshoes,
+    own: &[usize],
     midpoints: &[Vec3],
-    gamma: &[f64],
-    units: usize,
-    inv_beta: f64,
-) -> Vec<Vec3> {
+    gamma: MatRef<'_, f64>,
+    budget: &Budget,
+) -> Result<Vec<Vec3>, VlmError> {
     let n = midpoints.len();
-    let horseshoes = Horseshoes::new(lattice, inv_beta, CORE_PER_STRIP_WIDTH);
-    let own = component_indices(&horseshoes, n);
+    let units = gamma.ncols();
     let mut induced = vec![Vec3::zeros(); units * n];
-    let mut row = Row::new(n);
-    for (i, &m) in midpoints.iter().enumerate() {
-        horseshoes.row(m, own[i], &mut row);
-        for k in 0..units {
-            let g = &gamma[k * n..(k + 1) * n];
-            let [u, v, w] = dot3(&row.u, &row.v, &row.w, g);
-            induced[k * n + i] = Vec3::new(u, v, w);
+    let block = MIDPOINTS_PER_PRODUCT.min(n.max(1));
+    // Column 3b + c: component c of the velocity at midpoint b of the block.
+    let mut rows = Mat::<f64>::zeros(n, 3 * block);
+    let mut product = Mat::<f64>::zeros(3 * block, units);
+    let mut start = 0;
+    while start < n {
+        if start % ROWS_PER_CHECK < block {
+            budget.check()?;
         }
+        let count = block.min(n - start);
+        for b in 0..count {
+            let i = start + b;
+            let (uv, w) = rows.as_mut().split_at_col_mut(3 * b + 2);
+            let (u, v) = uv.split_at_col_mut(3 * b + 1);
+            let (Some(u), Some(v), Some(w)) = (
+                u.col_mut(3 * b).try_as_col_major_mut(),
+                v.col_mut(0).try_as_col_major_mut(),
+                w.col_mut(0).try_as_col_major_mut(),
+            ) else {
+                unreachable!("the columns of an owned matrix are contiguous")
+            };
+            horseshoes.velocities(
+                midpoints[i],
+                own[i],
+                [u.as_slice_mut(), v.as_slice_mut(), w.as_slice_mut()],
+            );
+        }
+        let mut out = product.as_mut().subrows_mut(0, 3 * count);
+        matmul(
+            out.rb_mut(),
+            Accum::Replace,
+            rows.as_ref().subcols(0, 3 * count).transpose(),
+            gamma,
+            1.0,
+            Par::Seq,
+        );
+        for k in 0..units {
+            for b in 0..count {
+                induced[k * n + start + b] =
+                    Vec3::new(out[(3 * b, k)], out[(3 * b + 1, k)], out[(3 * b + 2, k)]);
+            }
+        }
+        start += count;
     }
-    induced
+    Ok(induced)
 }
 
 /// Normal wash at each strip's centre in the Trefftz plane per unit
@@ -313,4 +559,79 @@ fn trefftz_matrix(lattice: &Lattice) -> Vec<f64> {
         }
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A well-conditioned, non-symmetric matrix that needs pivoting.
+    fn matrix(n: usize) -> Mat<f64> {
+        Mat::from_fn(n, n, |i, j| {
+            let x = ((i * 7919 + j * 104_729) % 1000) as f64 / 1000.0 - 0.5;
+            if (i + 3 * j) % n == 0 { x + 4.0 } else { x }
+        })
+    }
+
+    #[test]
+    fn the_blocked_lu_solves_as_faer_s_own_lu_does() {
+        // One panel, a partial last panel, several panels.
+        for n in [5, LU_PANEL, LU_PANEL + 37, 3 * LU_PANEL + 1] {
+            let a = matrix(n);
+            let b = Mat::from_fn(n, 3, |i, k| ((i + 1) * (k + 2)) as f64 % 7.0 - 3.0);
+            let blocked = Lu::factor(a.clone()).expect("regular");
+            let reference = Lu::factor_unblocked(a.clone()).expect("regular");
+            for transposed in [false, true] {
+                let (mut x, mut y) = (b.clone(), b.clone());
+                if transposed {
+                    blocked.solve_transposed(&mut x);
+                    reference.solve_transposed(&mut y);
+                } else {
+                    blocked.solve(&mut x);
+                    reference.solve(&mut y);
+                }
+                let at = if transposed {
+                    a.transpose().to_owned()
+                } else {
+                    a.clone()
+                };
+                let residual = &at * &x - &b;
+                let scale = b.norm_max();
+                assert!(
+                    residual.norm_max() < 1e-12 * scale,
+                    "n = {n}: residual {}",
+                    residual.norm_max()
+                );
+                assert!(
+                    (&x - &y).norm_max() < 1e-12 * y.norm_max(),
+                    "n = {n}: blocked and faer's LU differ by {}",
+                    (&x - &y).norm_max()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_singular_matrix_is_an_error_for_the_blocked_lu() {
+        let mut a = matrix(LU_PANEL + 10);
+        for i in 0..a.nrows() {
+            a[(i, 7)] = 2.0 * a[(i, 3)];
+        }
+        assert_eq!(Lu::factor(a).err(), Some(VlmError::Singular));
+    }
+
+    #[test]
+    fn a_spent_budget_stops_the_factorization() {
+        let past = Budget::until(Instant::now());
+        assert_eq!(
+            Lu::factor_with(matrix(10), &past).err(),
+            Some(VlmError::DeadlineExceeded)
+        );
+        let flag = Arc::new(AtomicBool::new(true));
+        let cancelled = Budget::unlimited().cancelled_by(flag);
+        assert_eq!(
+            Lu::factor_with(matrix(10), &cancelled).err(),
+            Some(VlmError::Cancelled)
+        );
+    }
 }
