@@ -7,8 +7,10 @@
 //! Sweeps (issue 5), in-process on one and on two threads: 1000 points along
 //! the lift coefficient (one shared factorization, continuation from each
 //! neighbour) and 100 points along the wing span (a new lattice at every
-//! point, so each costs a full analysis). Points per second are the
-//! sweep's size over the reported time.
+//! point, so each costs a full analysis), and 100 new-geometry candidates on
+//! a 10 × 10 grid of wing span × root chord (issue 14's trade study; its
+//! 10 000-candidate run through `sailtrim sweep` is `benches/sweeps/`).
+//! Points per second are the sweep's size over the reported time.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -56,13 +58,24 @@ fn benches(c: &mut Criterion) {
 }
 
 fn sweep_request(pointer: &str, values: Vec<f64>) -> sailtrim::wire::sweep::SweepRequest {
+    grid_request(&[(pointer, values)])
+}
+
+fn grid_request(axes: &[(&str, Vec<f64>)]) -> sailtrim::wire::sweep::SweepRequest {
     sailtrim::wire::sweep::SweepRequest {
         base: serde_json::to_value(reference::analysis_request()).expect("serialisable"),
         candidates: Vec::new(),
-        grid: vec![sailtrim::wire::sweep::GridAxisDto {
-            pointer: pointer.into(),
-            values: values.into_iter().map(serde_json::Value::from).collect(),
-        }],
+        grid: axes
+            .iter()
+            .map(|(pointer, values)| sailtrim::wire::sweep::GridAxisDto {
+                pointer: (*pointer).into(),
+                values: values
+                    .iter()
+                    .copied()
+                    .map(serde_json::Value::from)
+                    .collect(),
+            })
+            .collect(),
         output: sailtrim::wire::sweep::SweepOutput::Summary,
         estimate: false,
     }
@@ -85,11 +98,23 @@ fn sweeps(c: &mut Criterion) {
         "/sail/geometry/parametric/wing/span_m",
         (0..100).map(|i| 7.0 + 0.01 * f64::from(i)).collect(),
     );
+    // The grid of benches/sweeps/new-geometry-*.json, 10 × 10.
+    let span_by_chord = grid_request(&[
+        (
+            "/sail/geometry/parametric/wing/span_m",
+            (0..10).map(|i| 6.0 + 0.4 * f64::from(i)).collect(),
+        ),
+        (
+            "/sail/geometry/parametric/wing/root_chord_m",
+            (0..10).map(|k| 1.2 + 0.79 * f64::from(k) / 9.0).collect(),
+        ),
+    ]);
     let mut group = c.benchmark_group("sweep");
     group.sample_size(10);
     for (name, request) in [
         ("cl_1000_points", &along_cl),
         ("span_100_points", &along_span),
+        ("new_geometry_100_candidates", &span_by_chord),
     ] {
         for threads in [1, 2] {
             group.bench_function(format!("{name}_{threads}_threads"), |b| {

@@ -13,6 +13,11 @@ Usage (from anywhere; ~1 minute on the 2-core dev machine):
     solutions, forces and the stability derivatives, which optvl computes in
     every run).  The Fortran-side split comes from optvl's own `timing=True`
     instrumentation (Fortran cpu_time), captured from file descriptor 1.
+    With --sailtrim BIN (default: target/release/sailtrim when it exists),
+    the same .avl file is also run as a whole `sailtrim vlm --avl FILE
+    --alpha-deg 5` process (start, parse, mesh, factor, loads and
+    derivatives, JSON out) after every AVL repetition, so that both are timed
+    side by side in one run and their ratio is not skewed by other load.
 (b) scipy.linalg.lu_factor (LAPACK dgetrf from the OpenBLAS that numpy/scipy
     ship) on a random well-conditioned N x N matrix, N = 160, 960, 2880, with
     threadpoolctl limiting BLAS to 1 thread.  It runs in a child process whose
@@ -22,6 +27,7 @@ Usage (from anywhere; ~1 minute on the 2-core dev machine):
 """
 
 import os
+import resource
 
 # gfortran buffers unit 6 when it is not a terminal; make it unbuffered so the
 # timing lines can be captured per run.  Must be set before libgfortran loads.
@@ -41,6 +47,7 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
 OUT = os.path.join(HERE, "peer_timings.json")
 
 # (spanwise, chordwise) panels on the whole (tip-to-tip) wing
@@ -181,7 +188,19 @@ def parse_avl_timing(text):
     return out
 
 
-def avl_bench(quick):
+def sailtrim_run(binary, path):
+    """One whole `sailtrim vlm` process on an .avl file: (wall s, cpu s, CL)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    p = subprocess.run([binary, "vlm", "--avl", path, "--alpha-deg", "5"],
+                       capture_output=True, text=True, check=True)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, float(json.loads(p.stdout)["coefficients"]["CL"])
+
+
+def avl_bench(quick, sailtrim):
     import optvl
 
     results = []
@@ -212,6 +231,7 @@ def avl_bench(quick):
                 return s.get_total_forces(), s.get_stab_derivs()
 
             walls, splits = [], []
+            st_walls, st_cpus, st_cl = [], [], None
             cold = None
             for k in range(reps + 1):
                 if k > 0:
@@ -225,11 +245,30 @@ def avl_bench(quick):
                 else:
                     walls.append(wall)
                     splits.append(parse_avl_timing(text))
+                if sailtrim:
+                    st_wall, st_cpu, st_cl = sailtrim_run(sailtrim, path)
+                    if k > 0:  # the first process is a warm-up (page cache)
+                        st_walls.append(st_wall)
+                        st_cpus.append(st_cpu)
 
             keys = sorted({k for d in splits for k in d})
             split_med = {k: statistics.median(d.get(k, 0.0) for d in splits) for k in keys}
             setup = split_med.get("setup_total", 0.0) + split_med.get("aic_lu_factor", 0.0)
+            side_by_side = None
+            if st_walls:
+                side_by_side = {
+                    "command": f"{os.path.relpath(sailtrim, REPO)} vlm --avl FILE --alpha-deg 5",
+                    "process_wall_s_median": statistics.median(st_walls),
+                    "process_wall_s_all": st_walls,
+                    "process_cpu_s_median": statistics.median(st_cpus),
+                    "check_CL": st_cl,
+                    "avl_over_sailtrim_wall": statistics.median(walls) / statistics.median(st_walls),
+                }
+                print(f"sailtrim {n:5d} panels: process {statistics.median(st_walls):.4f} s wall, "
+                      f"{statistics.median(st_cpus):.4f} s cpu; AVL / sailtrim = "
+                      f"{side_by_side['avl_over_sailtrim_wall']:.1f}", file=sys.stderr)
             results.append({
+                "sailtrim_whole_process": side_by_side,
                 "panels": n,
                 "lattice_spanwise_x_chordwise": [nspan, nchord],
                 "alpha_deg": 5.0,
@@ -322,19 +361,25 @@ def main():
     ap.add_argument("--quick", action="store_true", help="fewer repetitions")
     ap.add_argument("--lu-worker", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--out", default=OUT)
+    default_bin = os.path.join(REPO, "target", "release", "sailtrim")
+    ap.add_argument("--sailtrim", default=default_bin if os.path.exists(default_bin) else None,
+                    help="sailtrim binary to time side by side with AVL (default: "
+                         "target/release/sailtrim if built)")
+    ap.add_argument("--avl-only", action="store_true", help="skip the OpenBLAS LU")
     args = ap.parse_args()
     if args.lu_worker:
         lu_worker(args.quick)
         return 0
 
     t0 = time.perf_counter()
-    lu = lu_bench(args.quick)
-    avl = avl_bench(args.quick)
+    lu = None if args.avl_only else lu_bench(args.quick)
+    avl = avl_bench(args.quick, args.sailtrim)
     import optvl  # noqa: F401  (already imported by avl_bench)
 
     data = {
         "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
-        "command": "python3 benches/peers/run_peers.py" + (" --quick" if args.quick else ""),
+        "command": "python3 benches/peers/run_peers.py" + (" --quick" if args.quick else "")
+                   + (" --avl-only" if args.avl_only else ""),
         "machine": machine_info(),
         "versions": versions(),
         "avl_version": "3.52 (as bundled in optvl)",

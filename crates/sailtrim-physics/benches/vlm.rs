@@ -1,8 +1,10 @@
 //! VLM benches at 160, 960 and 2 880 panels (rectangular AR 6 plate,
-//! 20×8, 60×16, 120×24 cosine): assembly, LU factorization, and a full
-//! analysis (mesh, assembly, factorization, unit solutions, loads with all
-//! derivatives), plus the per-condition cost once factored. Peers (AVL,
-//! OpenBLAS) are timed by `benches/peers/run_peers.py` at the same sizes.
+//! 20×8, 60×16, 120×24 cosine): assembly, LU factorization (the blocked LU
+//! that checks a deadline between blocks, and faer's own recursive LU beside
+//! it), and a full analysis (mesh, assembly, factorization, unit solutions,
+//! loads with all derivatives), plus the per-condition cost once factored.
+//! Peers (AVL, OpenBLAS) are timed by `benches/peers/run_peers.py` at the
+//! same sizes.
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -78,6 +80,17 @@ fn benches(c: &mut Criterion) {
                 BatchSize::LargeInput,
             )
         });
+        group.bench_with_input(
+            BenchmarkId::new("lu_factorization_faer", n),
+            &aic,
+            |b, a| {
+                b.iter_batched(
+                    || a.clone(),
+                    |m| black_box(Lu::factor_unblocked(m).expect("regular")),
+                    BatchSize::LargeInput,
+                )
+            },
+        );
         group.bench_with_input(BenchmarkId::new("full_analysis", n), &geometry, |b, g| {
             b.iter(|| {
                 let lattice = Lattice::new(g, &limits).expect("valid geometry");
