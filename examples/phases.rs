@@ -9,12 +9,14 @@
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
+use sailtrim::lattices::{BuildError, SystemSource};
 use sailtrim::reference;
-use sailtrim::wire::InputError;
-use sailtrim::wire::analysis::{AnalysisLimits, SystemSource, analyze};
-use sailtrim::wire::geometry::GeometryDto;
+use sailtrim::wire::convert::AnalysisLimits;
+use sailtrim::wire::response::AnalysisResponse;
+use sailtrim_physics::analysis::analyze;
 use sailtrim_physics::equilibrium::stability;
-use sailtrim_physics::geometry::GeometryLimits;
+use sailtrim_physics::geometry::mesh::Lattice;
+use sailtrim_physics::geometry::{Geometry, GeometryLimits};
 use sailtrim_physics::vlm::{PhaseTimes, VlmSystem};
 
 /// Builds the system as the analysis does, keeping the time of each phase.
@@ -24,15 +26,14 @@ struct Timed(Mutex<Option<(f64, PhaseTimes)>>);
 impl SystemSource for Timed {
     fn system(
         &self,
-        geometry: &GeometryDto,
-        mach: Option<f64>,
+        geometry: &Geometry,
+        mach: f64,
         limits: &GeometryLimits,
-    ) -> Result<Arc<VlmSystem>, InputError> {
+    ) -> Result<Arc<VlmSystem>, BuildError> {
         let clock = Instant::now();
-        let (lattice, avl_mach) = geometry.to_lattice("/sail/geometry", limits)?;
+        let lattice = Lattice::new(geometry, limits)?;
         let mesh_s = clock.elapsed().as_secs_f64();
-        let (system, times) = VlmSystem::with_times(lattice, mach.or(avl_mach).unwrap_or(0.0))
-            .map_err(|e| InputError::field("/sail/geometry", e.to_string()))?;
+        let (system, times) = VlmSystem::with_times(lattice, mach)?;
         if let Ok(mut t) = self.0.lock() {
             *t = Some((mesh_s, times));
         }
@@ -106,14 +107,18 @@ fn main() {
                 unreachable!("the lattice was built")
             };
             let clock = Instant::now();
-            let eq = problem.problem.solve(&problem.options).expect("converges");
+            let eq = problem
+                .problem
+                .solve(&problem.options.solver)
+                .expect("converges");
             let newton_s = clock.elapsed().as_secs_f64();
             let clock = Instant::now();
             stability::analyze(&problem.problem, &eq).expect("stability");
             let stability_s = clock.elapsed().as_secs_f64();
             // The whole analysis again (Newton, stability, response), less the parts above.
             let clock = Instant::now();
-            let response = analyze(&problem).expect("converges");
+            let a = analyze(&problem.problem, &problem.options).expect("converges");
+            let response = AnalysisResponse::from(&a);
             let analysis_s = clock.elapsed().as_secs_f64();
             let clock = Instant::now();
             let json = serde_json::to_string_pretty(&response).expect("serialisable");
