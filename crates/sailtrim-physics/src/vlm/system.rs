@@ -565,8 +565,11 @@ fn trefftz_matrix(lattice: &Lattice) -> Vec<f64> {
 mod tests {
     use super::*;
 
-    /// A well-conditioned, non-symmetric matrix that needs pivoting.
+    /// A well-conditioned, non-symmetric matrix that needs pivoting: the
+    /// large entries sit where `i + 3j ≡ 0 (mod n)`, a permutation only
+    /// when 3 does not divide `n`.
     fn matrix(n: usize) -> Mat<f64> {
+        assert!(n % 3 != 0, "the large entries must form a permutation");
         Mat::from_fn(n, n, |i, j| {
             let x = ((i * 7919 + j * 104_729) % 1000) as f64 / 1000.0 - 0.5;
             if (i + 3 * j) % n == 0 { x + 4.0 } else { x }
@@ -576,7 +579,7 @@ mod tests {
     #[test]
     fn the_blocked_lu_solves_as_faer_s_own_lu_does() {
         // One panel, a partial last panel, several panels.
-        for n in [5, LU_PANEL, LU_PANEL + 37, 3 * LU_PANEL + 1] {
+        for n in [5, LU_PANEL, LU_PANEL + 38, 3 * LU_PANEL + 1] {
             let a = matrix(n);
             let b = Mat::from_fn(n, 3, |i, k| ((i + 1) * (k + 2)) as f64 % 7.0 - 3.0);
             let blocked = Lu::factor(a.clone()).expect("regular");
