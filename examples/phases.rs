@@ -17,7 +17,7 @@ use sailtrim_physics::analysis::analyze;
 use sailtrim_physics::equilibrium::stability;
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::{Geometry, GeometryLimits};
-use sailtrim_physics::vlm::{PhaseTimes, VlmSystem};
+use sailtrim_physics::vlm::{Budget, PhaseTimes, VlmSystem};
 
 /// Builds the system as the analysis does, keeping the time of each phase.
 #[derive(Default)]
@@ -29,11 +29,12 @@ impl SystemSource for Timed {
         geometry: &Geometry,
         mach: f64,
         limits: &GeometryLimits,
+        budget: &Budget,
     ) -> Result<Arc<VlmSystem>, BuildError> {
         let clock = Instant::now();
         let lattice = Lattice::new(geometry, limits)?;
         let mesh_s = clock.elapsed().as_secs_f64();
-        let (system, times) = VlmSystem::with_times(lattice, mach)?;
+        let (system, times) = VlmSystem::build(lattice, mach, budget)?;
         if let Ok(mut t) = self.0.lock() {
             *t = Some((mesh_s, times));
         }
@@ -100,7 +101,7 @@ fn main() {
             let source = Timed::default();
             let clock = Instant::now();
             let problem = request
-                .to_problem_with(&limits, &source)
+                .to_problem_with(&limits, &source, &Budget::unlimited())
                 .expect("a valid design");
             let setup_s = clock.elapsed().as_secs_f64();
             let Some((mesh_s, t)) = source.0.lock().ok().and_then(|t| *t) else {

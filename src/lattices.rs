@@ -1,14 +1,17 @@
 //! Where an analysis gets the factored lattice of a geometry: meshed and
 //! factored for each request ([`BuildEach`]), or shared along a sweep
 //! through a bounded cache ([`LatticeCache`]) so that every point of one
-//! geometry uses one factorization.
+//! geometry uses one factorization. Every build runs within a [`Budget`]
+//! (the request's deadline, a sweep's cancellation): the kernels and the
+//! factorization are most of a large lattice's time, and a blocking build
+//! cannot be stopped from outside.
 
 use std::collections::VecDeque;
 use std::sync::{Arc, Mutex, OnceLock};
 
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::{Geometry, GeometryError, GeometryLimits};
-use sailtrim_physics::vlm::{VlmError, VlmSystem};
+use sailtrim_physics::vlm::{Budget, VlmError, VlmSystem};
 
 /// Why a geometry has no factored lattice.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -19,14 +22,27 @@ pub enum BuildError {
     Vlm(#[from] VlmError),
 }
 
+impl BuildError {
+    /// The build was stopped (deadline or cancellation), not refused: the
+    /// geometry may well be fine with more time.
+    pub fn stopped(&self) -> bool {
+        matches!(
+            self,
+            BuildError::Vlm(VlmError::DeadlineExceeded | VlmError::Cancelled)
+        )
+    }
+}
+
 /// A source of factored lattices.
 pub trait SystemSource {
-    /// The lattice of `geometry` at Mach `mach`, meshed within `limits` and factored.
+    /// The lattice of `geometry` at Mach `mach`, meshed within `limits` and
+    /// factored within `budget`.
     fn system(
         &self,
         geometry: &Geometry,
         mach: f64,
         limits: &GeometryLimits,
+        budget: &Budget,
     ) -> Result<Arc<VlmSystem>, BuildError>;
 }
 
@@ -40,19 +56,22 @@ impl SystemSource for BuildEach {
         geometry: &Geometry,
         mach: f64,
         limits: &GeometryLimits,
+        budget: &Budget,
     ) -> Result<Arc<VlmSystem>, BuildError> {
-        build(geometry, mach, limits)
+        build(geometry, mach, limits, budget)
     }
 }
 
-/// Meshes `geometry` and factors its influence matrix.
+/// Meshes `geometry` and factors its influence matrix within `budget`.
 pub fn build(
     geometry: &Geometry,
     mach: f64,
     limits: &GeometryLimits,
+    budget: &Budget,
 ) -> Result<Arc<VlmSystem>, BuildError> {
+    budget.check()?;
     let lattice = Lattice::new(geometry, limits)?;
-    Ok(Arc::new(VlmSystem::new(lattice, mach)?))
+    Ok(Arc::new(VlmSystem::new_with(lattice, mach, budget)?))
 }
 
 type Factored = Arc<OnceLock<Result<Arc<VlmSystem>, BuildError>>>;
@@ -93,6 +112,7 @@ impl SystemSource for LatticeCache {
         geometry: &Geometry,
         mach: f64,
         limits: &GeometryLimits,
+        budget: &Budget,
     ) -> Result<Arc<VlmSystem>, BuildError> {
         let key = Key {
             geometry: geometry.clone(),
@@ -101,7 +121,7 @@ impl SystemSource for LatticeCache {
         };
         let cell = {
             let Ok(mut entries) = self.entries.lock() else {
-                return build(geometry, mach, limits);
+                return build(geometry, mach, limits, budget);
             };
             match entries.iter().position(|(k, _)| *k == key) {
                 Some(i) => Arc::clone(&entries[i].1),
@@ -116,7 +136,17 @@ impl SystemSource for LatticeCache {
             }
         };
         // Threads that need the same geometry wait for one factorization.
-        cell.get_or_init(|| build(geometry, mach, limits)).clone()
+        let result = cell
+            .get_or_init(|| build(geometry, mach, limits, budget))
+            .clone();
+        // A build stopped by one point's budget says nothing about the
+        // geometry: forget it, so that the next point builds it again.
+        if result.as_ref().is_err_and(BuildError::stopped)
+            && let Ok(mut entries) = self.entries.lock()
+        {
+            entries.retain(|(_, c)| !Arc::ptr_eq(c, &cell));
+        }
+        result
     }
 }
 
@@ -136,20 +166,45 @@ mod tests {
     fn one_geometry_is_factored_once_and_the_cache_stays_bounded() {
         let cache = LatticeCache::new(2);
         let limits = GeometryLimits::default();
-        let a = cache.system(&wing(8.0), 0.0, &limits).expect("valid");
-        let again = cache.system(&wing(8.0), 0.0, &limits).expect("valid");
+        let any = Budget::unlimited();
+        let a = cache.system(&wing(8.0), 0.0, &limits, &any).expect("valid");
+        let again = cache.system(&wing(8.0), 0.0, &limits, &any).expect("valid");
         assert!(
             Arc::ptr_eq(&a, &again),
             "the same geometry shares one factorization"
         );
-        let other_mach = cache.system(&wing(8.0), 0.3, &limits).expect("valid");
+        let other_mach = cache.system(&wing(8.0), 0.3, &limits, &any).expect("valid");
         assert!(
             !Arc::ptr_eq(&a, &other_mach),
             "another Mach number is another system"
         );
-        let _ = cache.system(&wing(7.0), 0.0, &limits).expect("valid");
+        let _ = cache.system(&wing(7.0), 0.0, &limits, &any).expect("valid");
         assert_eq!(cache.len(), 2);
-        let evicted = cache.system(&wing(8.0), 0.0, &limits).expect("valid");
+        let evicted = cache.system(&wing(8.0), 0.0, &limits, &any).expect("valid");
         assert!(!Arc::ptr_eq(&a, &evicted), "the oldest entry was dropped");
+    }
+
+    #[test]
+    fn a_build_stopped_by_its_budget_is_not_kept() {
+        let cache = LatticeCache::new(4);
+        let limits = GeometryLimits::default();
+        let spent = Budget::until(std::time::Instant::now());
+        let stopped = cache.system(&wing(8.0), 0.0, &limits, &spent);
+        assert_eq!(
+            stopped.err(),
+            Some(BuildError::Vlm(VlmError::DeadlineExceeded))
+        );
+        assert_eq!(cache.len(), 0, "the stopped build was forgotten");
+        let built = cache.system(&wing(8.0), 0.0, &limits, &Budget::unlimited());
+        assert!(built.is_ok(), "with time, the same geometry builds");
+        let flag = Arc::new(std::sync::atomic::AtomicBool::new(true));
+        let cancelled = cache.system(
+            &wing(7.0),
+            0.0,
+            &limits,
+            &Budget::unlimited().cancelled_by(flag),
+        );
+        assert_eq!(cancelled.err(), Some(BuildError::Vlm(VlmError::Cancelled)));
+        assert_eq!(cache.len(), 1);
     }
 }

@@ -9,11 +9,13 @@ use std::time::Instant;
 use sailtrim_physics::analysis::{self, Analysis};
 use sailtrim_physics::atmosphere::{GravityModel, us76};
 use sailtrim_physics::geometry::GeometryLimits;
-use sailtrim_physics::vlm::{self, VlmError, VlmSystem};
+use sailtrim_physics::vlm::{self, Budget, VlmError, VlmSystem};
+
+use crate::lattices::BuildEach;
 
 use crate::wire::InputError;
 use crate::wire::atmosphere::AtmosphereResponse;
-use crate::wire::convert::AnalysisLimits;
+use crate::wire::convert::{AnalysisLimits, Converted};
 use crate::wire::diagnostics::{Failure, ProblemType};
 use crate::wire::estimate::EstimateResponse;
 use crate::wire::finite::first_non_finite;
@@ -26,6 +28,23 @@ use crate::wire::vlm::{VlmRequest, VlmResponse, vlm_error};
 pub struct Deadline {
     pub at: Instant,
     pub seconds: f64,
+}
+
+/// The lattice's build stops at the deadline too: at the service's panel
+/// cap the kernels and the LU take seconds.
+fn budget(deadline: Option<Deadline>) -> Budget {
+    deadline.map_or_else(Budget::unlimited, |d| Budget::until(d.at))
+}
+
+/// Validates and converts `request`, building its lattice within `deadline`.
+fn convert(
+    request: &AnalysisRequest,
+    limits: &AnalysisLimits,
+    deadline: Option<Deadline>,
+) -> Result<Converted, Failure> {
+    request
+        .to_problem_with(limits, &BuildEach, &budget(deadline))
+        .map_err(|e| Failure::conversion(e, deadline.map(|d| d.seconds)))
 }
 
 fn past(deadline: Option<Deadline>) -> Result<(), Failure> {
@@ -57,7 +76,7 @@ pub fn analysis(
     limits: &AnalysisLimits,
     deadline: Option<Deadline>,
 ) -> Result<(AnalysisResponse, Analysis), Failure> {
-    let mut converted = request.to_problem(limits)?;
+    let mut converted = convert(request, limits, deadline)?;
     past(deadline)?;
     converted.options.solver.deadline = deadline.map(|d| d.at);
     let a = analysis::analyze(&converted.problem, &converted.options)
@@ -72,7 +91,7 @@ pub fn estimate(
     limits: &AnalysisLimits,
     deadline: Option<Deadline>,
 ) -> Result<EstimateResponse, Failure> {
-    let converted = request.to_problem(limits)?;
+    let converted = convert(request, limits, deadline)?;
     past(deadline)?;
     let e = analysis::estimate(&converted.problem)
         .map_err(|e| Failure::analysis(e, request, deadline.map(|d| d.seconds)))?;
@@ -87,13 +106,17 @@ pub fn aero(
 ) -> Result<VlmResponse, Failure> {
     let p = request.to_problem(limits)?;
     past(deadline)?;
-    let system = VlmSystem::new(p.lattice, p.mach).map_err(|e| match e {
-        VlmError::MachOutOfRange { mach } => Failure::from(InputError::field(
-            "/condition/mach",
-            format!("must be within [0, 0.9), got {mach}"),
-        )),
-        other => InputError::field("/geometry", other.to_string()).into(),
-    })?;
+    let system =
+        VlmSystem::new_with(p.lattice, p.mach, &budget(deadline)).map_err(|e| match e {
+            VlmError::DeadlineExceeded | VlmError::Cancelled => {
+                Failure::deadline(deadline.map(|d| d.seconds))
+            }
+            VlmError::MachOutOfRange { mach } => Failure::from(InputError::field(
+                "/condition/mach",
+                format!("must be within [0, 0.9), got {mach}"),
+            )),
+            other => InputError::field("/geometry", other.to_string()).into(),
+        })?;
     past(deadline)?;
     let a = vlm::analyze(&system, &p.condition, p.trim)
         .map_err(|e| Failure::from(vlm_error(&e, p.trim.is_some())))?;

@@ -6,7 +6,8 @@
 //! every point of one geometry shares one factored lattice.
 //!
 //! Results go to a sink as they finish, so the service can stream them; the
-//! sink saying "stop" (the client went away) cancels what is left.
+//! sink saying "stop" (the client went away) cancels what is left, including
+//! a lattice build in progress.
 
 use std::collections::VecDeque;
 use std::ops::Range;
@@ -17,6 +18,7 @@ use std::time::{Duration, Instant};
 
 use sailtrim_physics::analysis::{Analysis, analyze_from};
 use sailtrim_physics::equilibrium::State;
+use sailtrim_physics::vlm::Budget;
 
 use crate::lattices::LatticeCache;
 use crate::wire::convert::AnalysisLimits;
@@ -47,7 +49,8 @@ pub struct SweepJob {
     segments: Mutex<VecDeque<Range<usize>>>,
     segment_count: usize,
     cache: LatticeCache,
-    cancelled: AtomicBool,
+    /// Shared with every lattice build's [`Budget`].
+    cancelled: Arc<AtomicBool>,
     sink: Sink,
 }
 
@@ -82,7 +85,7 @@ impl SweepJob {
             cache: LatticeCache::new(2 * parallelism.max(1) + 2),
             plan,
             settings,
-            cancelled: AtomicBool::new(false),
+            cancelled: Arc::new(AtomicBool::new(false)),
             sink,
         }
     }
@@ -189,16 +192,17 @@ impl SweepJob {
             Ok(r) => r,
             Err(e) => return self.entry(i, Err(e.into())),
         };
-        let limits = &self.settings.limits;
-        let mut converted = match request.to_problem_with(limits, &self.cache) {
-            Ok(p) => p,
-            Err(e) => return self.entry(i, Err(e.into())),
-        };
-        converted.options.closed_form = self.plan.estimate;
         let mut deadline = now + Duration::from_secs_f64(self.settings.point_deadline_s);
         if let Some(d) = self.settings.deadline {
             deadline = deadline.min(d);
         }
+        let budget = Budget::until(deadline).cancelled_by(Arc::clone(&self.cancelled));
+        let limits = &self.settings.limits;
+        let mut converted = match request.to_problem_with(limits, &self.cache, &budget) {
+            Ok(p) => p,
+            Err(e) => return self.entry(i, Err(e.into())),
+        };
+        converted.options.closed_form = self.plan.estimate;
         converted.options.solver.deadline = Some(deadline);
         // Continue from the previous point only along the control: another
         // design is a different problem, and a cold start is more reliable.

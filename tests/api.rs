@@ -532,6 +532,9 @@ async fn overload_gives_fast_503s_with_retry_after_and_nothing_else() {
     let server = start(Config {
         workers: 1,
         queue: 1,
+        // Admission is under test, not the deadline, which now stops the
+        // lattice build too: a loaded machine must not turn a 200 into a 504.
+        deadline_s: 120.0,
         ..Config::default()
     })
     .await;
@@ -593,6 +596,73 @@ async fn a_deadline_that_expires_stops_the_work_with_a_problem() {
     assert_eq!(r.status().as_u16(), 504);
     let v: Value = r.json().await.unwrap();
     assert_eq!(v["type"], "/problems/deadline-exceeded");
+    server.stop().await;
+}
+
+/// The reference design on the service's largest lattice: 4 000 panels,
+/// whose kernels and LU take seconds (issue 11, item 5).
+fn largest_request() -> Value {
+    let mut r = reference();
+    r["sail"]["geometry"]["parametric"]["wing"]["spanwise_panels"] = json!(150);
+    r["sail"]["geometry"]["parametric"]["wing"]["chordwise_panels"] = json!(20);
+    r["sail"]["geometry"]["parametric"]["tail"]["spanwise_panels"] = json!(50);
+    r["sail"]["geometry"]["parametric"]["tail"]["chordwise_panels"] = json!(20);
+    r
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_short_deadline_stops_the_lattice_build_on_every_endpoint() {
+    let server = start(Config {
+        deadline_s: 0.05,
+        ..config()
+    })
+    .await;
+    let client = reqwest::Client::new();
+    let analysis = largest_request();
+    let aero = json!({
+        "geometry": analysis["sail"]["geometry"],
+        "condition": {"alpha_deg": 4.0},
+    });
+    for (path, body) in [
+        ("/v1/analyze", &analysis),
+        ("/v1/estimate", &analysis),
+        ("/v1/aero", &aero),
+    ] {
+        let start = std::time::Instant::now();
+        let r = server.post(&client, path, body, None).await;
+        let elapsed = start.elapsed();
+        let status = r.status().as_u16();
+        let v: Value = r.json().await.unwrap();
+        assert_eq!(status, 504, "{path}: {v}");
+        assert_eq!(v["type"], "/problems/deadline-exceeded", "{path}");
+        // Before the first look at the clock comes the 128 MB influence
+        // matrix's allocation; without the checks this took 15 s on the
+        // loaded 2-core machine (1.7 s with them).
+        assert!(
+            elapsed < Duration::from_secs(3),
+            "{path} answered after {elapsed:?}, its deadline was 0.05 s"
+        );
+    }
+    // A sweep point's deadline stops its build too, and the next point of
+    // the same geometry is not handed the stopped build.
+    let sweep = json!({
+        "base": analysis,
+        "grid": [{"pointer": "/sail/mass_kg", "values": [10.0, 12.0]}],
+        "output": "summary"
+    });
+    let start = std::time::Instant::now();
+    let r = server.post(&client, "/v1/sweep", &sweep, None).await;
+    let elapsed = start.elapsed();
+    assert_eq!(r.status().as_u16(), 200);
+    let v: Value = r.json().await.unwrap();
+    assert_eq!(v["failed"], 2, "{v}");
+    for p in v["results"].as_array().unwrap() {
+        assert_eq!(p["error"]["type"], "/problems/deadline-exceeded", "{p}");
+    }
+    assert!(
+        elapsed < Duration::from_secs(4),
+        "the sweep answered after {elapsed:?}, its points' deadline was 0.05 s"
+    );
     server.stop().await;
 }
 

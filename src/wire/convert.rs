@@ -17,7 +17,7 @@ use sailtrim_physics::equilibrium::{
 };
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::tether::Cable;
-use sailtrim_physics::vlm::VlmError;
+use sailtrim_physics::vlm::{Budget, VlmError};
 use sailtrim_physics::wind::{WindProfile, WindRow as PhysicsWindRow};
 
 use super::request::{
@@ -45,6 +45,18 @@ impl Default for AnalysisLimits {
     }
 }
 
+/// Why a request has no problem to solve.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ConvertError {
+    #[error(transparent)]
+    Input(#[from] InputError),
+    /// Building the lattice ran out of its budget
+    /// ([`VlmError::DeadlineExceeded`] or [`VlmError::Cancelled`]): the
+    /// request may be fine, there was no time to find out.
+    #[error(transparent)]
+    Stopped(VlmError),
+}
+
 /// A validated problem and how to analyse it.
 #[derive(Debug, Clone)]
 pub struct Converted {
@@ -53,18 +65,26 @@ pub struct Converted {
 }
 
 impl AnalysisRequest {
-    /// Validates and converts (meshing and factoring the lattice).
+    /// Validates and converts (meshing and factoring the lattice, however
+    /// long that takes).
     pub fn to_problem(&self, limits: &AnalysisLimits) -> Result<Converted, InputError> {
-        self.to_problem_with(limits, &BuildEach)
+        self.to_problem_with(limits, &BuildEach, &Budget::unlimited())
+            .map_err(|e| match e {
+                ConvertError::Input(i) => i,
+                // An unlimited budget is never spent.
+                ConvertError::Stopped(v) => InputError::field("/sail/geometry", v.to_string()),
+            })
     }
 
     /// As [`Self::to_problem`], taking the factored lattice from `systems`
-    /// (a sweep shares one factorization between points of one geometry).
+    /// (a sweep shares one factorization between points of one geometry)
+    /// and giving up on its build when `budget` runs out.
     pub fn to_problem_with(
         &self,
         limits: &AnalysisLimits,
         systems: &dyn SystemSource,
-    ) -> Result<Converted, InputError> {
+        budget: &Budget,
+    ) -> Result<Converted, ConvertError> {
         let mut errors = Vec::new();
         let inputs = self.inputs(limits, &mut errors);
         let options = self.options();
@@ -76,15 +96,16 @@ impl AnalysisRequest {
             errors.extend(self.fields(&e));
         }
         let (Some(inputs), true) = (inputs, errors.is_empty()) else {
-            return Err(InputError::Invalid(errors));
+            return Err(InputError::Invalid(errors).into());
         };
-        let aero = self.aero(limits, systems, inputs.sail.center_of_mass_m)?;
+        let aero = self.aero(limits, systems, budget, inputs.sail.center_of_mass_m)?;
         let problem = Problem::new(inputs, aero).map_err(|e| self.invalid(&e))?;
         if options.search.is_some() && !problem.aero.has_elevator() {
             return Err(InputError::field(
                 "/control/mode",
                 "a sail without an elevator trims itself: there is no control setting to search; use the `elevator` mode with value 0",
-            ));
+            )
+            .into());
         }
         Ok(Converted { problem, options })
     }
@@ -350,8 +371,9 @@ impl AnalysisRequest {
         &self,
         limits: &AnalysisLimits,
         systems: &dyn SystemSource,
+        budget: &Budget,
         center_of_mass_m: Vec3,
-    ) -> Result<SailAero, InputError> {
+    ) -> Result<SailAero, ConvertError> {
         let model = self.aero_model.clone().unwrap_or_default();
         match model.model {
             AeroModelKind::Vlm => {
@@ -364,9 +386,14 @@ impl AnalysisRequest {
                 let converted = geometry.to_geometry("/sail/geometry")?;
                 let mach = model.mach.or(converted.avl_mach).unwrap_or(0.0);
                 let system = systems
-                    .system(&converted.geometry, mach, &limits.geometry)
+                    .system(&converted.geometry, mach, &limits.geometry, budget)
                     .map_err(|e| match e {
-                        BuildError::Geometry(g) => geometry.lattice_error(&g, "/sail/geometry"),
+                        BuildError::Vlm(v @ (VlmError::DeadlineExceeded | VlmError::Cancelled)) => {
+                            ConvertError::Stopped(v)
+                        }
+                        BuildError::Geometry(g) => {
+                            geometry.lattice_error(&g, "/sail/geometry").into()
+                        }
                         BuildError::Vlm(VlmError::MachOutOfRange { mach }) => InputError::field(
                             if model.mach.is_some() {
                                 "/aero_model/mach"
@@ -374,8 +401,11 @@ impl AnalysisRequest {
                                 "/sail/geometry/avl"
                             },
                             format!("must be within [0, 0.9), got {mach}"),
-                        ),
-                        BuildError::Vlm(v) => InputError::field("/sail/geometry", v.to_string()),
+                        )
+                        .into(),
+                        BuildError::Vlm(v) => {
+                            InputError::field("/sail/geometry", v.to_string()).into()
+                        }
                     })?;
                 let s = &self.sail;
                 let fixed: BTreeMap<String, f64> = s

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use sailtrim_physics::analysis::{AnalysisError, NoEquilibrium, NoEquilibriumReason};
 use sailtrim_physics::equilibrium::StopReason;
 
+use super::convert::ConvertError;
 use super::request::AnalysisRequest;
 use super::{FieldError, InputError};
 
@@ -307,6 +308,26 @@ impl Failure {
             AnalysisError::Invalid(i) => request.invalid(&i).into(),
             AnalysisError::NoEquilibrium(n) => Failure::no_equilibrium(&n),
             AnalysisError::DeadlineExceeded => Failure::deadline(deadline_s),
+        }
+    }
+}
+
+impl From<ConvertError> for Failure {
+    /// A stopped build as a deadline of unknown length (a sweep point's);
+    /// [`Failure::conversion`] names the length.
+    fn from(e: ConvertError) -> Failure {
+        Failure::conversion(e, None)
+    }
+}
+
+impl Failure {
+    /// A request that could not be converted: invalid, or its lattice's
+    /// build stopped by the deadline of `deadline_s` (or cancelled, which is
+    /// reported alike: nobody waits for the answer any more).
+    pub fn conversion(e: ConvertError, deadline_s: Option<f64>) -> Failure {
+        match e {
+            ConvertError::Input(i) => i.into(),
+            ConvertError::Stopped(_) => Failure::deadline(deadline_s),
         }
     }
 }
