@@ -9,6 +9,7 @@
 pub mod atmosphere;
 pub mod balloon;
 pub mod closed_form;
+pub mod dynamics;
 pub mod equilibrium;
 pub mod frames;
 pub mod geometry;

@@ -42,7 +42,12 @@ pub fn sphere_volume(radius_m: f64) -> f64 {
 
 /// The reference design of physics.md §10 with the vortex lattice.
 pub fn reference_problem(control: ControlMode) -> Problem {
-    let sail = ParametricSail {
+    problem_for(&reference_sail(), control)
+}
+
+/// The reference design's parametric sail (physics.md §10).
+pub fn reference_sail() -> ParametricSail {
+    ParametricSail {
         wing: WingParams {
             span_m: 8.0,
             root_chord_m: 1.6,
@@ -72,7 +77,11 @@ pub fn reference_problem(control: ControlMode) -> Problem {
             chordwise_panels: 8,
             spanwise_panels: 16,
         }),
-    };
+    }
+}
+
+/// The reference problem with `sail` in place of the reference sail.
+pub fn problem_for(sail: &ParametricSail, control: ControlMode) -> Problem {
     let geometry = sail.to_geometry().unwrap();
     let lattice = Lattice::new(&geometry, &GeometryLimits::default()).unwrap();
     let system = VlmSystem::new(lattice, 0.0).unwrap();

@@ -1,0 +1,668 @@
+//! Dynamic stability about the trim (issue 13), validated against
+//! independent references:
+//! - the pendulum limit (a closed form: the double pendulum of a compact
+//!   sail on a long line below a fixed point);
+//! - free flight against AVL 3.52's own eigenmodes (`tests/data/dynamics/`);
+//! - energy conservation with aerodynamics and balloon drag off;
+//! - the nonlinear simulation against the linearization;
+//! - invariants: a mirrored sail, a rotated wind.
+
+use nalgebra::{Complex, DMatrix, DVector};
+use sailtrim_physics::Vec3;
+use sailtrim_physics::dynamics::{
+    self, BalloonMotion, Dynamics, DynamicsError, DynamicsOptions, ForceSwitches,
+    FreeFlightCondition, Inertia, InertiaInput, InertiaSource, Modes, OperatingPoint, Perturbation,
+    SimulationInput, parse_avl_mass,
+};
+use sailtrim_physics::equilibrium::{
+    ControlMode, Equilibrium, LatticeAero, Problem, SailAero, SolverOptions,
+};
+use sailtrim_physics::frames::Rotation;
+use sailtrim_physics::geometry::avl::parse_avl;
+use sailtrim_physics::geometry::mesh::Lattice;
+use sailtrim_physics::geometry::{Camber, GeometryLimits};
+use sailtrim_physics::vector::Vec2;
+use sailtrim_physics::vlm::VlmSystem;
+
+mod common;
+use common::{reference_problem, shear_wind};
+
+const GLIDER_AVL: &str = include_str!("data/dynamics/glider.avl");
+const GLIDER_MASS: &str = include_str!("data/dynamics/glider.mass");
+const EIGEN_REFERENCE: &str = include_str!("data/dynamics/eigen_reference.json");
+
+fn reference() -> (Problem, Equilibrium) {
+    let p = reference_problem(ControlMode::LiftCoefficient(0.8));
+    let eq = p.solve(&SolverOptions::default()).expect("reference trim");
+    (p, eq)
+}
+
+fn no_forces(balloon: BalloonMotion) -> DynamicsOptions {
+    DynamicsOptions {
+        forces: ForceSwitches {
+            aerodynamics: false,
+            balloon_drag: false,
+            near_field_forces: false,
+        },
+        balloon,
+        ..DynamicsOptions::default()
+    }
+}
+
+/// The sail hanging at rest straight below the balloon: CM under the tether
+/// point, tether vertical, balloon floating with the sail's weight on it.
+fn hanging_point(p: &Problem, balloon_altitude_m: f64) -> OperatingPoint {
+    let arm =
+        sailtrim_physics::frames::geometry_to_body(p.sail.tether_point_m - p.sail.center_of_mass_m);
+    let attitude = Rotation::rotation_between(&arm, &Vec3::z()).expect("not antiparallel");
+    let hang = arm.norm();
+    let h_s = balloon_altitude_m - p.tether_length_m - hang;
+    let g = p.gravity;
+    let rho_b = sailtrim_physics::atmosphere::us76(balloon_altitude_m)
+        .unwrap()
+        .density_kg_m3;
+    let load = p.sail.mass_kg * g.gravity_mps2(h_s);
+    OperatingPoint {
+        balloon_altitude_m,
+        balloon_mass_kg: rho_b * p.balloon.volume_m3 - load / g.gravity_mps2(balloon_altitude_m),
+        frame_velocity_mps: Vec2::zeros(),
+        tether_direction: -Vec3::z(),
+        tether_length_m: p.tether_length_m,
+        body_to_enu: attitude,
+        elevator_rad: 0.0,
+        wind_direction: Vec2::new(1.0, 0.0),
+        sail_extra_force_n: Vec3::zeros(),
+        balloon_extra_force_n: Vec3::zeros(),
+        cable_approximated: false,
+    }
+}
+
+fn eigenvalues(m: &Modes) -> Vec<Complex<f64>> {
+    m.modes.iter().map(|m| m.eigenvalue_per_s).collect()
+}
+
+fn close(a: Complex<f64>, b: Complex<f64>, rel: f64) -> bool {
+    (a - b).norm() <= rel * b.norm().max(1e-12)
+}
+
+// ---------------------------------------------------------------------------
+// Pendulum limit
+// ---------------------------------------------------------------------------
+
+/// The double pendulum of a compact sail (mass m, CM a distance d below the
+/// attachment, radius of gyration k about the CM) on a massless line of
+/// length ℓ below a fixed point, in one plane. With θ₁ the line's angle and
+/// θ₂ the sail's, the kinetic energy is ½m(ℓθ̇₁ + dθ̇₂)² + ½mk²θ̇₂² and the
+/// potential ½mg(ℓθ₁² + dθ₂²), so det(K − ω²M) = 0 reads
+/// `ℓk²·ω⁴ − g(ℓd + d² + k²)·ω² + g²d = 0`. For k → 0 the slow root is
+/// `ω² = g/(ℓ + d)`: the simple pendulum `2π√(ℓ/g)` with the finite-arm
+/// correction `√(1 + d/ℓ)` (the CM hangs d below the line's end), and the
+/// inertia adds `O(k²/ℓd)`. Returns the (slow, fast) periods.
+fn double_pendulum_periods(l: f64, d: f64, k: f64, g: f64) -> (f64, f64) {
+    let a = l * k * k;
+    let b = g * (l * d + d * d + k * k);
+    let c = g * g * d;
+    let disc = (b * b - 4.0 * a * c).sqrt();
+    // Stable forms of the two roots ω².
+    let slow = 2.0 * c / (b + disc);
+    let fast = (b + disc) / (2.0 * a);
+    let tau = 2.0 * std::f64::consts::PI;
+    (tau / slow.sqrt(), tau / fast.sqrt())
+}
+
+#[test]
+fn a_compact_sail_below_a_fixed_balloon_swings_with_the_pendulum_period() {
+    let p = reference_problem(ControlMode::Elevator(0.0));
+    let point = hanging_point(&p, 35_000.0);
+    let k = 0.05; // radius of gyration about the CM, m: a compact body
+    let i = p.sail.mass_kg * k * k;
+    let inertia = InertiaInput::Components([i, i, i, 0.0, 0.0, 0.0]);
+    let d = (p.sail.tether_point_m - p.sail.center_of_mass_m).norm();
+    let h_s = point.balloon_altitude_m - p.tether_length_m - d;
+    let g = p.gravity.gravity_mps2(h_s);
+    let dynamics = Dynamics::at_point(&p, &point, &inertia, &no_forces(BalloonMotion::Fixed))
+        .expect("hanging trim");
+    let m = dynamics.modes().expect("modes");
+    let (slow, fast) = double_pendulum_periods(p.tether_length_m, d, k, g);
+    let simple = 2.0 * std::f64::consts::PI * (p.tether_length_m / g).sqrt();
+    let corrected = simple * (1.0 + d / p.tether_length_m).sqrt();
+    // The closed form's slow period is the corrected simple pendulum to O(k²).
+    assert!(
+        (slow / corrected - 1.0).abs() < 1e-6,
+        "{slow} vs {corrected}"
+    );
+    let periods: Vec<f64> = m.modes.iter().filter_map(|m| m.period_s).collect();
+    let slow_modes: Vec<&f64> = periods
+        .iter()
+        .filter(|&&t| (t / slow - 1.0).abs() < 1e-4)
+        .collect();
+    let fast_modes: Vec<&f64> = periods
+        .iter()
+        .filter(|&&t| (t / fast - 1.0).abs() < 1e-4)
+        .collect();
+    // One pendulum along the wind and one across, both planes the same.
+    assert_eq!(slow_modes.len(), 2, "slow {slow} s among {periods:?}");
+    assert_eq!(fast_modes.len(), 2, "fast {fast} s among {periods:?}");
+    for mode in m
+        .modes
+        .iter()
+        .filter(|m| m.period_s.is_some_and(|t| (t / slow - 1.0).abs() < 1e-4))
+    {
+        assert!(mode.name.starts_with("pendulum"), "{}", mode.name);
+        assert!(mode.eigenvalue_per_s.re.abs() < 1e-9 * mode.natural_frequency_rad_s);
+    }
+    // Without the correction the period would be off by d/2ℓ = 1.6e-4.
+    assert!((slow / simple - 1.0).abs() > 1e-4);
+}
+
+// ---------------------------------------------------------------------------
+// Free flight against AVL 3.52
+// ---------------------------------------------------------------------------
+
+fn json() -> serde_json::Value {
+    serde_json::from_str(EIGEN_REFERENCE).expect("reference JSON")
+}
+
+fn glider() -> (SailAero, Inertia, f64, f64) {
+    let avl = parse_avl(GLIDER_AVL).expect("glider.avl");
+    let lattice = Lattice::new(&avl.geometry, &GeometryLimits::default()).expect("lattice");
+    let system = VlmSystem::new(lattice, avl.mach).expect("factored");
+    let elevator = system.control_index("elevator").expect("elevator");
+    let mass = parse_avl_mass(GLIDER_MASS).expect("glider.mass");
+    let aero = SailAero::Lattice(Box::new(LatticeAero {
+        elevator: Some(elevator),
+        fixed_controls_rad: vec![0.0; system.lattice().controls.len()],
+        center_of_mass_m: mass.inertia.center_of_mass_m,
+        system: std::sync::Arc::new(system),
+    }));
+    (aero, mass.inertia, mass.density_kg_m3, mass.gravity_mps2)
+}
+
+#[test]
+fn the_mass_file_sums_as_avl_sums_it() {
+    let (_, inertia, rho, g) = glider();
+    let case = &json()["cases"]["rigid_body"];
+    let avl = &case["inertia_avl_parval"];
+    assert_eq!(inertia.source, InertiaSource::AvlMassFile);
+    assert!((inertia.mass_kg - case["mass_kg"].as_f64().unwrap()).abs() < 1e-12);
+    let [ixx, iyy, izz, ixy, ixz, iyz] = inertia.components_kg_m2;
+    // AVL's run-case parameters hold the tensor's entries: Izx = −Ixz.
+    for (ours, theirs) in [
+        (ixx, avl["Ixx"].as_f64().unwrap()),
+        (iyy, avl["Iyy"].as_f64().unwrap()),
+        (izz, avl["Izz"].as_f64().unwrap()),
+        (-ixy, avl["Ixy"].as_f64().unwrap()),
+        (-ixz, avl["Izx"].as_f64().unwrap()),
+        (-iyz, avl["Iyz"].as_f64().unwrap()),
+    ] {
+        assert!(
+            (ours - theirs).abs() < 1e-9 * (1.0 + theirs.abs()),
+            "{ours} vs {theirs}"
+        );
+    }
+    let cg = case["cg_m"].as_array().unwrap();
+    for k in 0..3 {
+        assert!((inertia.center_of_mass_m[k] - cg[k].as_f64().unwrap()).abs() < 1e-12);
+    }
+    assert!((rho - case["density_kg_m3"].as_f64().unwrap()).abs() < 1e-12);
+    assert!((g - case["gravity_mps2"].as_f64().unwrap()).abs() < 1e-12);
+}
+
+#[test]
+fn in_free_flight_the_sail_has_avls_eigenmodes() {
+    let (aero, inertia, rho, g) = glider();
+    let case = &json()["cases"]["rigid_body"];
+    let condition = FreeFlightCondition {
+        airspeed_mps: case["velocity_mps"].as_f64().unwrap(),
+        density_kg_m3: rho,
+        gravity_mps2: g,
+        altitude_m: 20_000.0,
+    };
+    // AVL's eigenmode analysis uses the near-field forces throughout.
+    let mut options = DynamicsOptions::default();
+    options.forces.near_field_forces = true;
+    let free = dynamics::free_flight_modes(&aero, &inertia, &condition, &options).expect("trim");
+    let alpha_avl = case["alpha_deg"].as_f64().unwrap();
+    let de_avl = case["elevator_deg"].as_f64().unwrap();
+    // The lattices agree to about 1e-4 in CL (issue 12).
+    assert!((free.alpha_rad.to_degrees() - alpha_avl).abs() < 1e-3 * alpha_avl.abs());
+    assert!((free.elevator_rad.to_degrees() - de_avl).abs() < 1e-3 * de_avl.abs());
+    let ours = eigenvalues(&free.modes);
+    // (name, index in AVL's list, tolerance on |Δλ|/|λ|). The spiral is a
+    // near-cancellation of roll and yaw derivatives: it amplifies the
+    // lattice's remaining difference from AVL in the r-derivatives (up to
+    // 1.2 %, issue 12) to about 4.5 %.
+    let names = [
+        ("roll subsidence", 0, 0.01),
+        ("Dutch roll", 1, 0.01),
+        ("spiral", 3, 0.05),
+        ("short period", 4, 0.01),
+        ("phugoid", 6, 0.01),
+    ];
+    let theirs: Vec<Complex<f64>> = case["eigenvalues_per_s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| Complex::new(e[0].as_f64().unwrap(), e[1].as_f64().unwrap()))
+        .collect();
+    for (name, k, tolerance) in names {
+        let t = theirs[k];
+        let mode = free
+            .modes
+            .modes
+            .iter()
+            .min_by(|a, b| {
+                (a.eigenvalue_per_s - t)
+                    .norm()
+                    .total_cmp(&(b.eigenvalue_per_s - t).norm())
+            })
+            .unwrap();
+        let o = mode.eigenvalue_per_s;
+        assert!(
+            close(o, t, tolerance),
+            "{name}: ours {o} vs AVL {t} (all ours {ours:?})"
+        );
+        assert_eq!(mode.name, name, "{o}");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Conservation
+// ---------------------------------------------------------------------------
+
+#[test]
+fn without_aerodynamics_and_balloon_drag_every_eigenvalue_is_imaginary() {
+    let p = reference_problem(ControlMode::Elevator(0.0));
+    let point = hanging_point(&p, 35_000.0);
+    let d = Dynamics::at_point(
+        &p,
+        &point,
+        &InertiaInput::Estimate,
+        &no_forces(BalloonMotion::Free),
+    )
+    .expect("hanging trim");
+    let m = d.modes().expect("modes");
+    let radius = m
+        .modes
+        .iter()
+        .map(|m| m.natural_frequency_rad_s)
+        .fold(0.0, f64::max);
+    let mut neutral = 0;
+    for mode in &m.modes {
+        let l = mode.eigenvalue_per_s;
+        if l.norm() < 1e-6 * radius {
+            // Two double zeros that rounding splits into ±√ε: the free
+            // rotation about the hanging line, and (without drag) the
+            // horizontal momentum of the whole system, east and north.
+            neutral += if mode.oscillatory { 2 } else { 1 };
+            continue;
+        }
+        assert!(l.re.abs() <= 1e-9 * l.norm(), "{}: {l}", mode.name);
+    }
+    assert!(neutral <= 4, "{neutral} near-zero eigenvalues");
+    // The balloon bobs on its buoyancy: 2π√((m_B + ½ρV)/(V g |dρ/dh|)).
+    let bob = m
+        .modes
+        .iter()
+        .find(|m| m.name == "balloon heave")
+        .expect("heave");
+    let h = point.balloon_altitude_m;
+    let rho = |z: f64| sailtrim_physics::atmosphere::us76(z).unwrap().density_kg_m3;
+    let drho = (rho(h + 1.0) - rho(h - 1.0)) / 2.0;
+    let v = p.balloon.volume_m3;
+    let g = p.gravity.gravity_mps2(h);
+    let mass = point.balloon_mass_kg + 0.5 * rho(h) * v;
+    // The sail's weight rides on the balloon (ℓ inextensible): its mass too.
+    let expected =
+        2.0 * std::f64::consts::PI * ((mass + p.sail.mass_kg) / (v * g * drho.abs())).sqrt();
+    let period = bob.period_s.unwrap();
+    assert!(
+        (period / expected - 1.0).abs() < 2e-3,
+        "{period} vs {expected}"
+    );
+}
+
+// ---------------------------------------------------------------------------
+// Linear against nonlinear
+// ---------------------------------------------------------------------------
+
+/// Left eigenvector of `a` for `lambda` (a row `w` with `w·A = λ·w`).
+fn left_eigenvector(a: &DMatrix<f64>, lambda: Complex<f64>) -> DVector<Complex<f64>> {
+    let n = a.nrows();
+    let shift = lambda + Complex::new(1e-9, 1e-9) * a.norm();
+    let m = DMatrix::from_fn(n, n, |i, j| {
+        Complex::new(a[(j, i)], 0.0)
+            - if i == j {
+                shift.conj()
+            } else {
+                Complex::new(0.0, 0.0)
+            }
+    });
+    let lu = m.lu();
+    let mut v = DVector::from_fn(n, |i, _| Complex::new(1.0, 0.1 * i as f64));
+    for _ in 0..3 {
+        v = lu.solve(&v).unwrap();
+        let norm = v.norm();
+        v /= Complex::new(norm, 0.0);
+    }
+    v.map(|c| c.conj())
+}
+
+/// σ + iω of mode `index` measured on a simulation started along it: the
+/// mode's coordinate `z(t) = w·x(t)` (w the left eigenvector) decays or
+/// grows as `e^{λt}`, so its log's slope over the run is λ.
+fn measured_eigenvalue(
+    d: &Dynamics,
+    m: &Modes,
+    index: usize,
+    periods: f64,
+) -> (Complex<f64>, Complex<f64>) {
+    let mode = &m.modes[index];
+    let lambda = mode.eigenvalue_per_s;
+    let duration = periods * mode.period_s.unwrap_or(1.0 / lambda.re.abs());
+    let step = (0.02 * mode.period_s.unwrap_or(f64::INFINITY)).min(0.05);
+    let run = d
+        .simulate(&SimulationInput {
+            duration_s: duration,
+            time_step_s: step,
+            output_interval_s: step,
+            perturbation: Perturbation::Mode {
+                mode: index,
+                amplitude_rad: 0.1f64.to_radians(),
+            },
+            ..SimulationInput::default()
+        })
+        .expect("simulation");
+    let active = &m.active_states;
+    let a = DMatrix::from_fn(active.len(), active.len(), |i, j| {
+        m.state_matrix[(active[i], active[j])]
+    });
+    let w = left_eigenvector(&a, lambda);
+    let z = |s: &dynamics::Sample| -> Complex<f64> {
+        active
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| w[k] * s.state[i])
+            .sum()
+    };
+    // Unwrap the phase along the run.
+    let (mut phase, mut last) = (0.0, z(&run.samples[0]).arg());
+    for s in &run.samples[1..] {
+        let arg = z(s).arg();
+        let mut d = arg - last;
+        while d > std::f64::consts::PI {
+            d -= 2.0 * std::f64::consts::PI;
+        }
+        while d < -std::f64::consts::PI {
+            d += 2.0 * std::f64::consts::PI;
+        }
+        phase += d;
+        last = arg;
+    }
+    let (first, end) = (&run.samples[0], run.samples.last().unwrap());
+    let t = end.time_s - first.time_s;
+    let sigma = (z(end).norm() / z(first).norm()).ln() / t;
+    (Complex::new(sigma, phase / t), lambda)
+}
+
+#[test]
+fn a_simulation_along_a_mode_decays_and_swings_as_its_eigenvalue_says() {
+    let (p, eq) = reference();
+    let d = Dynamics::new(
+        &p,
+        &eq,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .expect("dynamics");
+    let m = d.modes().expect("modes");
+    // A fast sail mode and a slow pendulum, oscillatory both.
+    let pick = |name: &str| {
+        m.modes
+            .iter()
+            .position(|x| x.name == name && x.oscillatory)
+            .unwrap_or_else(|| {
+                panic!(
+                    "no oscillatory {name} in {:?}",
+                    m.modes.iter().map(|x| &x.name).collect::<Vec<_>>()
+                )
+            })
+    };
+    for (index, periods) in [
+        (pick("sail roll (about the chord)"), 3.0),
+        (pick("sail yaw (about the normal)"), 3.0),
+        (pick("pendulum across the wind"), 1.0),
+    ] {
+        let (measured, lambda) = measured_eigenvalue(&d, &m, index, periods);
+        let name = &m.modes[index].name;
+        assert!(
+            (measured.re - lambda.re).abs() <= 0.01 * lambda.re.abs(),
+            "{name}: decay {} vs {}",
+            measured.re,
+            lambda.re
+        );
+        assert!(
+            (measured.im - lambda.im).abs() <= 0.01 * lambda.im.abs(),
+            "{name}: frequency {} vs {}",
+            measured.im,
+            lambda.im
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Invariants
+// ---------------------------------------------------------------------------
+
+fn sorted(mut v: Vec<Complex<f64>>) -> Vec<Complex<f64>> {
+    v.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    v
+}
+
+fn same_spectrum(a: &[Complex<f64>], b: &[Complex<f64>], rel: f64) {
+    assert_eq!(a.len(), b.len());
+    let (a, b) = (sorted(a.to_vec()), sorted(b.to_vec()));
+    for (x, y) in a.iter().zip(&b) {
+        assert!(close(*x, *y, rel), "{x} vs {y}");
+    }
+}
+
+#[test]
+fn rotating_the_wind_direction_leaves_the_modes_unchanged() {
+    let (p, eq) = reference();
+    let base = dynamics::modes(
+        &p,
+        &eq,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .unwrap();
+    let (s, c) = 50f64.to_radians().sin_cos();
+    let mut q = p.clone();
+    q.wind = shear_wind([c, s], 10.0, 30.0);
+    let eq_q = q.solve(&SolverOptions::default()).unwrap();
+    let turned = dynamics::modes(
+        &q,
+        &eq_q,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .unwrap();
+    same_spectrum(&eigenvalues(&base), &eigenvalues(&turned), 1e-6);
+}
+
+#[test]
+fn a_mirrored_sail_has_the_same_modes() {
+    // A sail with symmetric sections (flat wing and tail) flown at +CL and
+    // at −CL: each trim is the other's mirror image through the sail's
+    // chord–span plane (lift, elevator, sideways pull and drift reversed).
+    let mut sail = common::reference_sail();
+    sail.wing.camber = Camber::FlatPlate;
+    let p = common::problem_for(&sail, ControlMode::LiftCoefficient(0.8));
+    let q = common::problem_for(&sail, ControlMode::LiftCoefficient(-0.8));
+    let eq_p = p.solve(&SolverOptions::default()).unwrap();
+    let eq_q = q.solve(&SolverOptions::default()).unwrap();
+    assert!((eq_p.state.elevator_rad + eq_q.state.elevator_rad).abs() < 1e-6);
+    assert!(
+        (eq_q.state.cross_wind_drift_mps() + eq_p.state.cross_wind_drift_mps()).abs() < 1e-6,
+        "the mirror image drifts to the other side"
+    );
+    let options = DynamicsOptions::default();
+    let base = dynamics::modes(&p, &eq_p, &InertiaInput::Estimate, &options).unwrap();
+    let mirrored = dynamics::modes(&q, &eq_q, &InertiaInput::Estimate, &options).unwrap();
+    same_spectrum(&eigenvalues(&base), &eigenvalues(&mirrored), 1e-6);
+}
+
+// ---------------------------------------------------------------------------
+// Inputs and the reference design
+// ---------------------------------------------------------------------------
+
+#[test]
+fn the_reference_design_is_dynamically_stable_and_its_modes_are_named() {
+    let (p, eq) = reference();
+    let m = dynamics::modes(
+        &p,
+        &eq,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(m.inertia.source, InertiaSource::PlanformEstimate);
+    assert_eq!(m.active_states.len(), 14);
+    // 14 states: complex pairs counted once.
+    let count: usize = m
+        .modes
+        .iter()
+        .map(|x| if x.oscillatory { 2 } else { 1 })
+        .sum();
+    assert_eq!(count, 14);
+    assert!(m.trim_residual_mps2 < 1e-6);
+    assert!(m.dynamically_stable);
+    assert!(m.modes.iter().any(|x| x.name == "balloon heave"));
+    for mode in &m.modes {
+        let share: f64 = mode.energy_shares.iter().map(|s| s.share).sum();
+        assert!((share - 1.0).abs() < 1e-9);
+        assert!((mode.components[0].magnitude - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn a_point_that_is_not_an_equilibrium_is_refused() {
+    let (p, eq) = reference();
+    let mut point = OperatingPoint::from_equilibrium(&p, &eq);
+    point.elevator_rad += 0.05;
+    let e = Dynamics::at_point(
+        &p,
+        &point,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .err()
+    .expect("refused");
+    assert!(matches!(e, DynamicsError::NotAnEquilibrium { .. }), "{e}");
+}
+
+#[test]
+fn bad_inertia_and_simulation_inputs_are_typed_errors() {
+    let (p, eq) = reference();
+    let bad = InertiaInput::Components([1.0, 1.0, 5.0, 0.0, 0.0, 0.0]);
+    assert!(matches!(
+        dynamics::modes(&p, &eq, &bad, &DynamicsOptions::default()),
+        Err(DynamicsError::Inertia(_))
+    ));
+    let other_mass = InertiaInput::AvlMass("10 0 0 0 1 1 1\n".into());
+    assert!(matches!(
+        dynamics::modes(&p, &eq, &other_mass, &DynamicsOptions::default()),
+        Err(DynamicsError::Invalid { .. })
+    ));
+    let d = Dynamics::new(
+        &p,
+        &eq,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .unwrap();
+    for input in [
+        SimulationInput {
+            time_step_s: 0.0,
+            ..SimulationInput::default()
+        },
+        SimulationInput {
+            duration_s: 1e9,
+            ..SimulationInput::default()
+        },
+        SimulationInput {
+            perturbation: Perturbation::States(vec![("no_such_state".into(), 1.0)]),
+            ..SimulationInput::default()
+        },
+    ] {
+        assert!(matches!(
+            d.simulate(&input),
+            Err(DynamicsError::Invalid { .. })
+        ));
+    }
+}
+
+#[test]
+fn a_gust_moves_the_sail_and_the_trim_stays_put_without_one() {
+    let (p, eq) = reference();
+    let d = Dynamics::new(
+        &p,
+        &eq,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .unwrap();
+    let still = d
+        .simulate(&SimulationInput {
+            duration_s: 20.0,
+            time_step_s: 0.02,
+            output_interval_s: 1.0,
+            ..SimulationInput::default()
+        })
+        .unwrap();
+    let worst = still
+        .samples
+        .iter()
+        .flat_map(|s| s.state.iter())
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(worst < 1e-5, "the trim drifts by {worst}");
+    let gust = dynamics::Gust {
+        samples: vec![
+            dynamics::GustSample {
+                time_s: 1.0,
+                wind_mps: Vec3::zeros(),
+            },
+            dynamics::GustSample {
+                time_s: 2.0,
+                wind_mps: Vec3::new(0.0, 2.0, 0.0),
+            },
+            dynamics::GustSample {
+                time_s: 4.0,
+                wind_mps: Vec3::zeros(),
+            },
+        ],
+    };
+    let hit = d
+        .simulate(&SimulationInput {
+            duration_s: 20.0,
+            time_step_s: 0.02,
+            output_interval_s: 1.0,
+            gust,
+            ..SimulationInput::default()
+        })
+        .unwrap();
+    let alpha0 = still.samples[0].outputs.alpha_rad;
+    let swing = hit
+        .samples
+        .iter()
+        .map(|s| {
+            (s.outputs.beta_rad - still.samples[0].outputs.beta_rad).abs()
+                + (s.outputs.alpha_rad - alpha0).abs()
+        })
+        .fold(0.0f64, f64::max);
+    assert!(
+        swing > 1e-3,
+        "a 2 m/s gust barely moved the sail ({swing} rad)"
+    );
+}
