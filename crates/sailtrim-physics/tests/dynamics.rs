@@ -201,8 +201,8 @@ fn the_mass_file_sums_as_avl_sums_it() {
         );
     }
     let cg = case["cg_m"].as_array().unwrap();
-    for k in 0..3 {
-        assert!((inertia.center_of_mass_m[k] - cg[k].as_f64().unwrap()).abs() < 1e-12);
+    for (ours, theirs) in inertia.center_of_mass_m.iter().zip(cg) {
+        assert!((ours - theirs.as_f64().unwrap()).abs() < 1e-12);
     }
     assert!((rho - case["density_kg_m3"].as_f64().unwrap()).abs() < 1e-12);
     assert!((g - case["gravity_mps2"].as_f64().unwrap()).abs() < 1e-12);
@@ -665,4 +665,46 @@ fn a_gust_moves_the_sail_and_the_trim_stays_put_without_one() {
         swing > 1e-3,
         "a 2 m/s gust barely moved the sail ({swing} rad)"
     );
+}
+
+#[test]
+fn a_light_cable_is_approximated_by_its_chord_and_flagged() {
+    let (p, eq) = reference();
+    let straight = dynamics::modes(
+        &p,
+        &eq,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .unwrap();
+    assert!(!straight.cable_approximated);
+    let mut q = p.clone();
+    // 1 g/m of line with no drag: 147 N of weight on a 478 N tension.
+    q.cable = Some(sailtrim_physics::tether::Cable {
+        linear_density_kg_m: 1e-3,
+        diameter_m: 0.0,
+        normal_drag_coefficient: sailtrim_physics::tether::Cable::DEFAULT_NORMAL_DRAG,
+        tangential_drag_coefficient: sailtrim_physics::tether::Cable::DEFAULT_TANGENTIAL_DRAG,
+        steps: sailtrim_physics::tether::Cable::DEFAULT_STEPS,
+    });
+    let eq_q = q.solve(&SolverOptions::default()).unwrap();
+    let cable = dynamics::modes(
+        &q,
+        &eq_q,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .unwrap();
+    assert!(cable.cable_approximated);
+    assert!(cable.trim_residual_mps2 < 1e-6);
+    // The sail's own fast modes barely notice the line's weight.
+    let fast = |m: &Modes| {
+        m.modes
+            .iter()
+            .filter(|x| x.name == "sail roll (about the chord)")
+            .map(|x| x.eigenvalue_per_s)
+            .next()
+            .unwrap()
+    };
+    assert!(close(fast(&cable), fast(&straight), 0.05));
 }
