@@ -73,12 +73,20 @@ fn main() {
 
     println!("\n== least damping ratio and static margin");
     println!(
-        "{:>10} {:>10} {:>12} {:>12} {:>32} {:>9} {:>7}",
-        "x_T (m)", "y_cm (m)", "static SM", "least zeta", "least-damped mode", "re 1/s", "period"
+        "{:>8} {:>8} {:>10} {:>8} {:>8} {:>10} {:>38} {:>9} {:>7}",
+        "x_T (m)",
+        "y_cm (m)",
+        "static SM",
+        "static",
+        "dynamic",
+        "least zeta",
+        "least-damped mode",
+        "re 1/s",
+        "period"
     );
     let root_chord = 1.6;
-    for frac in [0.10, 0.15, 0.20, 0.25, 0.30, 0.35, 0.40, 0.45] {
-        for y_cm in [2.4, 3.2, 4.0, 4.8, 5.6, 6.4] {
+    for frac in [0.0, 0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1.0] {
+        for y_cm in [2.4, 3.2, 4.0, 4.8, 5.6, 6.4, 7.2] {
             let x_t = frac * root_chord;
             // CM at 30 % of the local chord (leading edge x = 0.4 − c/4).
             let c = 1.6 - 0.6 * y_cm / 8.0;
@@ -97,10 +105,12 @@ fn main() {
                 Ok((st, m)) => {
                     let least = m.least_damped.map(|i| &m.modes[i]);
                     println!(
-                        "{:>10.3} {:>10.2} {:>12.4} {:>12.5} {:>32} {:>9.5} {:>7}",
+                        "{:>8.3} {:>8.2} {:>10.4} {:>8} {:>8} {:>10.5} {:>38} {:>9.5} {:>7}",
                         x_t,
                         y_cm,
                         st.static_margin,
+                        st.stable,
+                        m.dynamically_stable,
                         least.map_or(f64::NAN, |l| l.damping_ratio),
                         least.map_or("-", |l| l.name.as_str()),
                         least.map_or(f64::NAN, |l| l.eigenvalue_per_s.re),
@@ -109,7 +119,7 @@ fn main() {
                             .map_or("-".into(), |p| format!("{p:.1}"))
                     );
                 }
-                Err(e) => println!("{:>10.3} {:>10.2}  no answer: {e}", x_t, y_cm),
+                Err(e) => println!("{:>8.3} {:>8.2}  no answer: {e}", x_t, y_cm),
             }
         }
     }

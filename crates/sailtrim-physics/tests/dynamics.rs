@@ -230,8 +230,8 @@ fn in_free_flight_the_sail_has_avls_eigenmodes() {
     let ours = eigenvalues(&free.modes);
     // (name, index in AVL's list, tolerance on |Δλ|/|λ|). The spiral is a
     // near-cancellation of roll and yaw derivatives: it amplifies the
-    // lattice's remaining difference from AVL in the r-derivatives (up to
-    // 1.2 %, issue 12) to about 4.5 %.
+    // lattice's small remaining differences from AVL (the r-derivatives
+    // differ by up to 1.2 %, issue 12) to 4.5 % today.
     let names = [
         ("roll subsidence", 0, 0.01),
         ("Dutch roll", 1, 0.01),

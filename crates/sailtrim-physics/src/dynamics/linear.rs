@@ -183,8 +183,10 @@ fn share(shares: &[MotionShare], name: &str) -> f64 {
         .map_or(0.0, |s| s.share)
 }
 
-/// A plain name from the energy shares.
-fn name_mode(model: &Model, shares: &[MotionShare], oscillatory: bool) -> String {
+/// A plain name from the energy shares (and, for translation, the speed of
+/// the mode: one much faster than the line's pendulum is the sail's own
+/// aerodynamic motion, named by its translation and its main rotation).
+fn name_mode(model: &Model, shares: &[MotionShare], oscillatory: bool, frequency: f64) -> String {
     let rx = share(shares, "sail_rotation_chord_x");
     let ry = share(shares, "sail_rotation_span_y");
     let rz = share(shares, "sail_rotation_normal_z");
@@ -229,6 +231,27 @@ fn name_mode(model: &Model, shares: &[MotionShare], oscillatory: bool) -> String
         share(shares, "sail_vertical"),
     );
     let (along, across, vertical) = (ba + sa, bc + sc, bv + sv);
+    let pendulum = match &model.config {
+        Configuration::Tethered(t) => (crate::atmosphere::G0_MPS2 / t.length_m).sqrt(),
+        Configuration::Free(_) => 0.0,
+    };
+    if frequency > 10.0 * pendulum && sa + sc + sv >= ba + bc + bv {
+        let translation = if vertical >= along && vertical >= across {
+            "heave"
+        } else if along >= across {
+            "surge along the wind"
+        } else {
+            "sway across the wind"
+        };
+        let rotation = if ry >= rx && ry >= rz {
+            "pitch"
+        } else if rx >= rz {
+            "roll"
+        } else {
+            "yaw"
+        };
+        return format!("sail {translation} with {rotation}");
+    }
     if vertical >= along && vertical >= across {
         if bv >= sv {
             "balloon heave"
@@ -364,7 +387,7 @@ pub(crate) fn modes(model: &Model, a_full: &DMatrix<f64>) -> Result<Vec<Mode>, D
         let name = if neutral {
             "neutral".to_string()
         } else {
-            name_mode(model, &shares, oscillatory)
+            name_mode(model, &shares, oscillatory, lambda.norm())
         };
         let omega = lambda.im;
         out.push(Mode {
