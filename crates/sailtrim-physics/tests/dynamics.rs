@@ -601,6 +601,14 @@ fn bad_inertia_and_simulation_inputs_are_typed_errors() {
             Err(DynamicsError::Invalid { .. })
         ));
     }
+    let late = SimulationInput {
+        deadline: Some(std::time::Instant::now()),
+        ..SimulationInput::default()
+    };
+    assert!(matches!(
+        d.simulate(&late),
+        Err(DynamicsError::DeadlineExceeded { .. })
+    ));
 }
 
 #[test]

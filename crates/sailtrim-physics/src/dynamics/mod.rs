@@ -66,6 +66,8 @@ pub enum DynamicsError {
     EigenvaluesNotConverged,
     #[error("the motion left the model's coordinates: {0}")]
     LeftChart(String),
+    #[error("the simulation ran past its deadline at t = {time_s:.3} s")]
+    DeadlineExceeded { time_s: f64 },
     #[error("the level-flight trim did not converge (residual {residual:e})")]
     TrimFailed { residual: f64 },
 }
