@@ -137,7 +137,7 @@ impl OperatingPoint {
     /// The operating point of a converged equilibrium of `problem`.
     pub fn from_equilibrium(problem: &Problem, eq: &Equilibrium) -> OperatingPoint {
         let s = &eq.state;
-        let (ox, _) = s.o_frame_axes();
+        let ox = s.o_frame().x;
         let mut point = OperatingPoint {
             balloon_altitude_m: s.balloon_altitude_m,
             balloon_mass_kg: eq.balloon_mass_kg,
