@@ -114,6 +114,9 @@ impl AnalysisRequest {
             Input::SailClMax => s("/sail/cl_max"),
             Input::SailSectionClMax => s("/sail/section_cl_max"),
             Input::SailElevatorLimit => s("/sail/elevator_limit_deg"),
+            Input::SailInertia => s("/sail/inertia_kg_m2"),
+            // The line is in the message: a pointer cannot enter a string.
+            Input::SailMassFile { .. } => s("/sail/mass_avl"),
             Input::SailElevatorControl => s("/sail/elevator_control"),
             Input::SailFixedControl(name) => {
                 format!("/sail/controls_deg/{}", pointer_token(name))
@@ -342,6 +345,7 @@ impl AnalysisRequest {
             search,
             compare_massless: self.tether.compare_massless,
             closed_form: false,
+            dynamics: None,
         }
     }
 

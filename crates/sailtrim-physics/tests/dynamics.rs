@@ -15,7 +15,7 @@ use sailtrim_physics::dynamics::{
     SimulationInput, parse_avl_mass,
 };
 use sailtrim_physics::equilibrium::{
-    ControlMode, Equilibrium, LatticeAero, Problem, SailAero, SolverOptions,
+    ControlMode, Equilibrium, Input, LatticeAero, Problem, SailAero, SolverOptions,
 };
 use sailtrim_physics::frames::Rotation;
 use sailtrim_physics::geometry::avl::parse_avl;
@@ -566,15 +566,16 @@ fn a_point_that_is_not_an_equilibrium_is_refused() {
 fn bad_inertia_and_simulation_inputs_are_typed_errors() {
     let (p, eq) = reference();
     let bad = InertiaInput::Components([1.0, 1.0, 5.0, 0.0, 0.0, 0.0]);
-    assert!(matches!(
-        dynamics::modes(&p, &eq, &bad, &DynamicsOptions::default()),
-        Err(DynamicsError::Inertia(_))
-    ));
+    let blamed =
+        |input: &InertiaInput| match dynamics::modes(&p, &eq, input, &DynamicsOptions::default()) {
+            Err(DynamicsError::Input(e)) => e.issues[0].input.clone(),
+            other => panic!("expected an input error, got {other:?}"),
+        };
+    assert_eq!(blamed(&bad), Input::SailInertia);
     let other_mass = InertiaInput::AvlMass("10 0 0 0 1 1 1\n".into());
-    assert!(matches!(
-        dynamics::modes(&p, &eq, &other_mass, &DynamicsOptions::default()),
-        Err(DynamicsError::Invalid { .. })
-    ));
+    assert_eq!(blamed(&other_mass), Input::SailMassFile { line: None });
+    let garbled = InertiaInput::AvlMass("Lunit = 1 m\n10 0 zero 0\n".into());
+    assert_eq!(blamed(&garbled), Input::SailMassFile { line: Some(2) });
     let d = Dynamics::new(
         &p,
         &eq,
@@ -715,4 +716,44 @@ fn a_light_cable_is_approximated_by_its_chord_and_flagged() {
             .unwrap()
     };
     assert!(close(fast(&cable), fast(&straight), 0.05));
+}
+
+#[test]
+fn the_analysis_reports_the_modes_only_when_asked_and_refuses_a_bad_tensor_before_solving() {
+    use sailtrim_physics::analysis::{self, AnalysisError, DynamicsRequest, Options};
+    let (p, eq) = reference();
+    let plain = analysis::analyze(&p, &Options::default()).expect("plain analysis");
+    assert!(plain.dynamics.is_none());
+    let asked = Options {
+        dynamics: Some(DynamicsRequest::default()),
+        ..Options::default()
+    };
+    let a = analysis::analyze(&p, &asked).expect("analysis with dynamics");
+    let modes = a.dynamics.expect("asked for").expect("modes");
+    let direct = dynamics::modes(
+        &p,
+        &eq,
+        &InertiaInput::Estimate,
+        &DynamicsOptions::default(),
+    )
+    .expect("direct modes");
+    same_spectrum(&eigenvalues(&modes), &eigenvalues(&direct), 1e-9);
+    assert_eq!(modes.dynamically_stable, direct.dynamically_stable);
+    // A tensor that breaks the triangle inequality: refused, naming the input,
+    // with no solve spent (a one-iteration cap would fail the solve).
+    let bad = Options {
+        solver: SolverOptions {
+            max_iterations: 1,
+            ..SolverOptions::default()
+        },
+        dynamics: Some(DynamicsRequest {
+            inertia: InertiaInput::Components([1.0, 1.0, 5.0, 0.0, 0.0, 0.0]),
+            ..DynamicsRequest::default()
+        }),
+        ..Options::default()
+    };
+    match analysis::analyze(&p, &bad) {
+        Err(AnalysisError::Invalid(e)) => assert_eq!(e.issues[0].input, Input::SailInertia),
+        other => panic!("expected the tensor to be refused, got {other:?}"),
+    }
 }

@@ -3,7 +3,8 @@
 //! tether report from the solve's own cable solution, the guidance a
 //! massless line would give, the guidance and drift in the wind's frame, the
 //! state report, the aerodynamics at the trim and, on request, the
-//! chapter-3 closed forms. The command line, the HTTP service and sweeps
+//! chapter-3 closed forms and the modes of the dynamics about the trim
+//! (issue 13). The command line, the HTTP service and sweeps
 //! all call [`analyze`]; the edge only converts its inputs and outputs.
 //!
 //! The walk of one request is: validated [`Problem`] → [`analyze`] →
@@ -17,12 +18,23 @@ pub use error::{AnalysisError, NoEquilibrium, NoEquilibriumReason};
 pub use estimate::{ClosedFormEstimate, ClosedFormStability, ClosedTrim, estimate};
 pub use report::{AeroReport, Drift, Guidance, Side, StateReport, TetherPoint, TetherReport, Trim};
 
+use crate::dynamics::{self, DynamicsError, DynamicsOptions, InertiaInput, Modes};
 use crate::equilibrium::optimum::{Binding, ControlVariable, maximize_cross_wind_drift};
 use crate::equilibrium::stability::{self, Stability};
 use crate::equilibrium::{ControlMode, Equilibrium, Problem, SolverOptions, State};
 
+/// The modes about the trim, and what they need (see [`crate::dynamics`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct DynamicsRequest {
+    /// The sail's mass properties: given, an AVL `.mass` text, or the
+    /// planform estimate.
+    pub inertia: InertiaInput,
+    /// The dynamic model's choices (the physical model by default).
+    pub model: DynamicsOptions,
+}
+
 /// What to analyse besides the equilibrium, and how to solve it.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Options {
     pub solver: SolverOptions,
     /// Find the setting of this control that maximizes the cross-wind
@@ -33,6 +45,9 @@ pub struct Options {
     pub compare_massless: bool,
     /// Add the chapter-3 closed forms of the problem.
     pub closed_form: bool,
+    /// Linearize the dynamics about the equilibrium and report its modes
+    /// (off by default: a plain analysis does no dynamics work at all).
+    pub dynamics: Option<DynamicsRequest>,
 }
 
 /// The setting the search found.
@@ -64,6 +79,10 @@ pub struct Analysis {
     /// With [`Options::closed_form`]: the closed forms, or why the problem
     /// has none (the analysis itself stands either way).
     pub closed_form: Option<Result<ClosedFormEstimate, NoEquilibrium>>,
+    /// With [`Options::dynamics`]: the modes about the trim, or why the
+    /// dynamics could not be linearized there (the equilibrium stands
+    /// either way; a bad inertia input is refused before solving instead).
+    pub dynamics: Option<Result<Modes, DynamicsError>>,
 }
 
 /// Analyses `problem`.
@@ -79,6 +98,9 @@ pub fn analyze_from(
     previous: Option<&State>,
 ) -> Result<Analysis, AnalysisError> {
     problem.validate()?;
+    if let Some(d) = &options.dynamics {
+        dynamics::resolve_inertia(problem, &d.inertia)?;
+    }
     // The closed forms of the problem as given (a search's starting point, not its result).
     let closed_form = match options.closed_form.then(|| estimate(problem)) {
         None => None,
@@ -126,7 +148,15 @@ pub fn analyze_from(
         report.guidance_lost_n =
             Some(massless_guidance.cross_wind_force_n - guidance.cross_wind_force_n);
     }
+    let dynamics = options
+        .dynamics
+        .as_ref()
+        .map(|d| dynamics::modes(problem, &equilibrium, &d.inertia, &d.model));
+    if let Some(Err(DynamicsError::Input(e))) = &dynamics {
+        return Err(e.clone().into());
+    }
     Ok(Analysis {
+        dynamics,
         trim: Trim::of(&equilibrium.state, &frame),
         drift: Drift::of(&equilibrium.state, &frame),
         state: StateReport::of(problem, &equilibrium, &guidance, tether.as_ref()),

@@ -52,13 +52,14 @@ pub struct Inertia {
 }
 
 /// What the caller gives for the inertia.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub enum InertiaInput {
     /// `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` about the CM, geometry axes, kg·m².
     Components([f64; 6]),
     /// The text of an AVL `.mass` file.
     AvlMass(String),
     /// Nothing: estimate from the planform.
+    #[default]
     Estimate,
 }
 

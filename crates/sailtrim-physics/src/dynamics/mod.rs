@@ -40,7 +40,7 @@ pub use model::{ForceSwitches, Outputs, RateDerivatives};
 pub use simulate::{Gust, GustSample, Perturbation, Sample, SimulationInput, Trajectory};
 
 use crate::atmosphere::AtmosphereError;
-use crate::equilibrium::{Equilibrium, Problem, SailAero};
+use crate::equilibrium::{Equilibrium, Input, InvalidInput, Problem, SailAero};
 use crate::frames::{Rotation, geometry_to_body};
 use crate::vector::{Vec2, Vec3};
 use model::{Air, BalloonBody, Configuration, FreeFlight, Model, SailRigidBody, Tether};
@@ -50,6 +50,9 @@ use model::{Air, BalloonBody, Configuration, FreeFlight, Model, SailRigidBody, T
 pub enum DynamicsError {
     #[error("inertia: {0}")]
     Inertia(#[from] InertiaError),
+    /// The problem's inertia input breaks a rule (see [`resolve_inertia`]).
+    #[error(transparent)]
+    Input(InvalidInput),
     #[error("atmosphere: {0}")]
     Atmosphere(#[from] AtmosphereError),
     #[error("the aerodynamic model failed: {0}")]
@@ -259,6 +262,48 @@ pub struct Dynamics<'a> {
     trim_residual_mps2: f64,
 }
 
+/// The mass properties of `problem`'s sail from `input`, checked against
+/// the sail's own mass and centre of mass, each failure naming its input
+/// ([`Input::SailInertia`] for the tensor or a missing planform,
+/// [`Input::SailMassFile`] for the mass file's text). Cheap: the analysis
+/// calls it before solving, so a bad tensor costs no solve.
+pub fn resolve_inertia(problem: &Problem, input: &InertiaInput) -> Result<Inertia, InvalidInput> {
+    let sail = &problem.sail;
+    let blame = |e: &InertiaError| match (input, e) {
+        (InertiaInput::AvlMass(_), InertiaError::MassFile { line, .. }) => {
+            Input::SailMassFile { line: Some(*line) }
+        }
+        (InertiaInput::AvlMass(_), _) => Input::SailMassFile { line: None },
+        _ => Input::SailInertia,
+    };
+    let inertia = inertia::resolve(
+        input,
+        sail.mass_kg,
+        sail.center_of_mass_m,
+        problem.aero.lattice(),
+    )
+    .map_err(|e| InvalidInput::one(blame(&e), e.to_string()))?;
+    if (inertia.mass_kg - sail.mass_kg).abs() > 1e-3 * sail.mass_kg
+        || (inertia.center_of_mass_m - sail.center_of_mass_m).norm() > 1e-3
+    {
+        return Err(InvalidInput::one(
+            Input::SailMassFile { line: None },
+            format!(
+                "the mass file's mass {:.4} kg and centre of mass ({:.4}, {:.4}, {:.4}) m differ from the sail's {:.4} kg at ({:.4}, {:.4}, {:.4}) m",
+                inertia.mass_kg,
+                inertia.center_of_mass_m.x,
+                inertia.center_of_mass_m.y,
+                inertia.center_of_mass_m.z,
+                sail.mass_kg,
+                sail.center_of_mass_m.x,
+                sail.center_of_mass_m.y,
+                sail.center_of_mass_m.z
+            ),
+        ));
+    }
+    Ok(inertia)
+}
+
 /// Relative tolerance on the trim's residual acceleration (of g0).
 const TRIM_TOLERANCE: f64 = 1e-6;
 
@@ -306,31 +351,7 @@ impl<'a> Dynamics<'a> {
         inertia: &InertiaInput,
         options: &DynamicsOptions,
     ) -> Result<Dynamics<'a>, DynamicsError> {
-        let sail = &problem.sail;
-        let inertia = inertia::resolve(
-            inertia,
-            sail.mass_kg,
-            sail.center_of_mass_m,
-            problem.aero.lattice(),
-        )?;
-        if (inertia.mass_kg - sail.mass_kg).abs() > 1e-3 * sail.mass_kg
-            || (inertia.center_of_mass_m - sail.center_of_mass_m).norm() > 1e-3
-        {
-            return Err(DynamicsError::Invalid {
-                field: "sail.inertia",
-                reason: format!(
-                    "the mass file's mass {:.4} kg and centre of mass ({:.4}, {:.4}, {:.4}) m differ from the sail's {:.4} kg at ({:.4}, {:.4}, {:.4}) m",
-                    inertia.mass_kg,
-                    inertia.center_of_mass_m.x,
-                    inertia.center_of_mass_m.y,
-                    inertia.center_of_mass_m.z,
-                    sail.mass_kg,
-                    sail.center_of_mass_m.x,
-                    sail.center_of_mass_m.y,
-                    sail.center_of_mass_m.z
-                ),
-            });
-        }
+        let inertia = resolve_inertia(problem, inertia).map_err(DynamicsError::Input)?;
         let c_a = options.balloon_added_mass_coefficient;
         if !(c_a.is_finite() && c_a >= 0.0) {
             return Err(DynamicsError::Invalid {
@@ -338,7 +359,7 @@ impl<'a> Dynamics<'a> {
                 reason: format!("must be a non-negative number, got {c_a}"),
             });
         }
-        let body = rigid_body(&problem.aero, &inertia, sail.tether_point_m)?;
+        let body = rigid_body(&problem.aero, &inertia, problem.sail.tether_point_m)?;
         let rho_b = crate::atmosphere::us76(point.balloon_altitude_m)?.density_kg_m3;
         let balloon = match options.balloon {
             BalloonMotion::Free => Some(BalloonBody {

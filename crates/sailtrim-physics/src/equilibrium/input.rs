@@ -17,6 +17,12 @@ pub enum Input {
     SailClMax,
     SailSectionClMax,
     SailElevatorLimit,
+    /// The sail's inertia tensor (the dynamics, issue 13).
+    SailInertia,
+    /// The sail's AVL `.mass` text, at a line when one is to blame.
+    SailMassFile {
+        line: Option<usize>,
+    },
     /// The name of the control that the equilibrium moves.
     SailElevatorControl,
     /// A fixed deflection of the named control.
@@ -60,6 +66,8 @@ impl fmt::Display for Input {
             Input::WindRow { row, field: "" } => write!(f, "wind row {row}"),
             Input::WindRow { row, field } => write!(f, "wind row {row} {field}"),
             Input::Derivative(name) => write!(f, "derivative {name}"),
+            Input::SailMassFile { line: Some(line) } => write!(f, "mass file line {line}"),
+            Input::SailMassFile { line: None } => write!(f, "mass file"),
             other => write!(f, "{other:?}"),
         }
     }
