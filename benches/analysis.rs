@@ -2,7 +2,9 @@
 //! same 608-panel mesh, both through the wire layer as a request takes them:
 //! validation, meshing, factorization, then the equilibrium (Newton,
 //! stability, the response's derivatives) or the VLM's loads and derivatives;
-//! and the full analysis with a tether that has mass and drag.
+//! and the full analysis with a tether that has mass and drag. The full
+//! analysis with the dynamics (issue 13: the modes about the trim, with the
+//! planform-estimated inertia) against the plain one: at most 1.5×.
 //!
 //! Sweeps (issue 5), in-process on one and on two threads: 1000 points along
 //! the lift coefficient (one shared factorization, continuation from each
@@ -32,6 +34,11 @@ fn benches(c: &mut Criterion) {
     group.bench_function("full_analysis", |b| {
         b.iter(|| black_box(run::analysis(&analysis_request, &limits, None).expect("converges")))
     });
+    let mut with_dynamics = analysis_request.clone();
+    with_dynamics.dynamics = true;
+    group.bench_function("full_analysis_with_dynamics", |b| {
+        b.iter(|| black_box(run::analysis(&with_dynamics, &limits, None).expect("converges")))
+    });
     // The same design on a 1.5 mm line of 1.5 g/m (issue 6): one RK4 march per residual.
     let mut with_line = analysis_request.clone();
     with_line.tether.linear_density_kg_m = 0.0015;
@@ -41,6 +48,13 @@ fn benches(c: &mut Criterion) {
     });
     let converted = analysis_request.to_problem(&limits).expect("valid request");
     group.bench_function("equilibrium_after_factorization", |b| {
+        b.iter(|| {
+            let a = analyze(&converted.problem, &converted.options).expect("converges");
+            black_box(AnalysisResponse::from(&a))
+        })
+    });
+    let converted = with_dynamics.to_problem(&limits).expect("valid request");
+    group.bench_function("equilibrium_after_factorization_with_dynamics", |b| {
         b.iter(|| {
             let a = analyze(&converted.problem, &converted.options).expect("converges");
             black_box(AnalysisResponse::from(&a))

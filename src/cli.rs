@@ -14,6 +14,7 @@ use crate::serve::ServeArgs;
 use crate::sweep::SweepSettings;
 use crate::wire::convert::AnalysisLimits;
 use crate::wire::diagnostics::{Failure, ProblemType};
+use crate::wire::dynamics::{SimulateRequest, SimulationLimits};
 use crate::wire::geometry::Geometry;
 use crate::wire::request::AnalysisRequest;
 use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResult};
@@ -63,7 +64,17 @@ pub enum Command {
     Analyze {
         /// JSON request file (`-` for standard input); absent: the reference design.
         file: Option<String>,
+        /// Also the modes of the motion about the trim (as `"dynamics": true`).
+        #[arg(long)]
+        dynamics: bool,
     },
+    /// The modes of the motion about the trim, as a table (the analysis with `--dynamics`).
+    Modes {
+        /// JSON analysis request (`-` for standard input); absent: the reference design.
+        file: Option<String>,
+    },
+    /// Nonlinear simulation about the trim (the body of `POST /v1/simulate`).
+    Simulate(SimulateArgs),
     /// The chapter-3 closed forms for a design candidate (no vortex lattice).
     Estimate {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
@@ -105,6 +116,28 @@ pub struct SweepArgs {
     /// e.g. `--shard $(JOB_COMPLETION_INDEX)/100` in a Kubernetes Indexed Job.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
+}
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// JSON simulation request (`-` for standard input); absent: the reference design along its first mode.
+    pub file: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    pub format: SimulateFormat,
+    /// Write here instead of standard output.
+    #[arg(long, short)]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SimulateFormat {
+    /// The response of `POST /v1/simulate`.
+    Json,
+    /// One row per sample: time, states, outputs.
+    Csv,
+    /// A plot of the angles over time.
+    Svg,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -288,11 +321,19 @@ pub fn run(command: Command) -> Result<String, CliError> {
                 None,
             )?))
         }
-        Command::Analyze { file } => {
-            let request = analysis_request(file)?;
+        Command::Analyze { file, dynamics } => {
+            let mut request = analysis_request(file)?;
+            request.dynamics |= dynamics;
             let (response, _) = run::analysis(&request, &AnalysisLimits::default(), None)?;
             Ok(to_json(&response))
         }
+        Command::Modes { file } => {
+            let mut request = analysis_request(file)?;
+            request.dynamics = true;
+            let (response, _) = run::analysis(&request, &AnalysisLimits::default(), None)?;
+            Ok(crate::modes::table(&response))
+        }
+        Command::Simulate(args) => simulate(&args),
     }
 }
 
@@ -301,6 +342,37 @@ fn analysis_request(file: Option<String>) -> Result<AnalysisRequest, CliError> {
         Some(path) => from_json::<AnalysisRequest>(&read_text(&path)?)?,
         None => reference::analysis_request(),
     })
+}
+
+fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
+    let request = match &args.file {
+        Some(path) => from_json::<SimulateRequest>(&read_text(path)?)?,
+        None => reference::simulate_request(),
+    };
+    let r = run::simulate(
+        &request,
+        &AnalysisLimits::default(),
+        &SimulationLimits::default(),
+        None,
+    )?;
+    let text = match args.format {
+        SimulateFormat::Json => to_json(&r),
+        SimulateFormat::Csv => r
+            .to_csv()
+            .map_err(|e| Failure::new(ProblemType::Internal, e.to_string()))?,
+        SimulateFormat::Svg => run::simulation_svg(&r)?,
+    };
+    match &args.output {
+        // `main` ends the output with its own newline.
+        None => Ok(text.trim_end().to_string()),
+        Some(p) => {
+            std::fs::write(p, text).map_err(|source| CliError::Write {
+                path: p.display().to_string(),
+                source,
+            })?;
+            Ok(String::new())
+        }
+    }
 }
 
 fn vlm(args: VlmArgs) -> Result<String, CliError> {

@@ -6,6 +6,7 @@
 pub mod api;
 pub mod cli;
 pub mod lattices;
+pub mod modes;
 pub mod plot;
 pub mod reference;
 pub mod run;

@@ -103,6 +103,8 @@ pub fn analysis_request() -> AnalysisRequest {
             elevator_limit_deg: 20.0,
             elevator_control: "elevator".into(),
             controls_deg: Default::default(),
+            inertia_kg_m2: None,
+            mass_avl: None,
         },
         balloon: Balloon {
             mass_kg: None,
@@ -142,6 +144,24 @@ pub fn analysis_request() -> AnalysisRequest {
         aero_model: None,
         constants: None,
         solver: None,
+        dynamics: false,
+    }
+}
+
+/// The reference design's motion from 0.1° along its first (least stable) mode:
+/// the example of `POST /v1/simulate`.
+pub fn simulate_request() -> crate::wire::dynamics::SimulateRequest {
+    crate::wire::dynamics::SimulateRequest {
+        analysis: analysis_request(),
+        perturbation: Some(crate::wire::dynamics::PerturbationSpec {
+            mode: Some(0),
+            amplitude_deg: Some(0.1),
+            states: Default::default(),
+        }),
+        gust: Vec::new(),
+        duration_s: 20.0,
+        time_step_s: 0.01,
+        output_interval_s: 0.5,
     }
 }
 

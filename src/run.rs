@@ -12,9 +12,12 @@ use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::vlm::{self, VlmError, VlmSystem};
 
 use crate::wire::InputError;
+use sailtrim_physics::dynamics::{Dynamics, DynamicsError};
+
 use crate::wire::atmosphere::AtmosphereResponse;
 use crate::wire::convert::AnalysisLimits;
 use crate::wire::diagnostics::{Failure, ProblemType};
+use crate::wire::dynamics::{self, SimulateRequest, SimulateResponse, SimulationLimits};
 use crate::wire::estimate::EstimateResponse;
 use crate::wire::finite::first_non_finite;
 use crate::wire::request::AnalysisRequest;
@@ -107,4 +110,78 @@ pub fn atmosphere(altitude_m: f64, pointer: &str) -> Result<AtmosphereResponse, 
         &s,
         GravityModel::default().gravity_mps2(altitude_m),
     ))
+}
+
+/// Prefixes the pointers of a failure's fields (a request nested at `prefix`).
+fn under(prefix: &str, mut f: Failure) -> Failure {
+    for e in &mut f.errors {
+        e.pointer = format!("{prefix}{}", e.pointer);
+    }
+    f
+}
+
+/// The nonlinear simulation of `request`: its analysis (with the modes),
+/// then the motion from the trim plus the perturbation, under the gust.
+/// Simulation inputs are checked before the solve; the deadline applies to
+/// the solve and to the integration (checked every 100 steps).
+pub fn simulate(
+    request: &SimulateRequest,
+    limits: &AnalysisLimits,
+    simulation: &SimulationLimits,
+    deadline: Option<Deadline>,
+) -> Result<SimulateResponse, Failure> {
+    let mut input = request.to_input(simulation)?;
+    let mut analysis_request = request.analysis.clone();
+    analysis_request.dynamics = true;
+    let mut converted = analysis_request
+        .to_problem(limits)
+        .map_err(|e| under("/analysis", e.into()))?;
+    past(deadline)?;
+    converted.options.solver.deadline = deadline.map(|d| d.at);
+    let seconds = deadline.map(|d| d.seconds);
+    let a = analysis::analyze(&converted.problem, &converted.options).map_err(|e| {
+        under(
+            "/analysis",
+            Failure::analysis(e, &analysis_request, seconds),
+        )
+    })?;
+    past(deadline)?;
+    // A search solved the problem at the setting it found.
+    let mut problem = converted.problem;
+    if let Some(o) = &a.optimum {
+        problem.control = o.control;
+    }
+    let dynamics_request = converted.options.dynamics.unwrap_or_default();
+    let model = Dynamics::new(
+        &problem,
+        &a.equilibrium,
+        &dynamics_request.inertia,
+        &dynamics_request.model,
+    )
+    .map_err(|e| Failure::new(ProblemType::Internal, e.to_string()))?;
+    dynamics::check_states(&input, model.state_names())?;
+    input.deadline = deadline.map(|d| d.at);
+    let trajectory = model.simulate(&input).map_err(|e| match e {
+        DynamicsError::DeadlineExceeded { .. } => Failure::deadline(seconds),
+        other => dynamics::simulation_error(other).into(),
+    })?;
+    let analysis = checked(AnalysisResponse::from(&a))?;
+    checked(SimulateResponse::new(analysis, &trajectory))
+}
+
+/// The angles of a simulation over time as an SVG line chart.
+pub fn simulation_svg(response: &SimulateResponse) -> Result<String, Failure> {
+    let chart = crate::plot::Chart {
+        title: "Motion about the trim".into(),
+        x_label: "time, s".into(),
+        y_label: "angle offset from the trim, degrees".into(),
+        series: response
+            .angle_series()
+            .into_iter()
+            .map(|(label, points)| crate::plot::Series { label, points })
+            .collect(),
+        width_px: 820,
+        height_px: 480,
+    };
+    crate::plot::render_svg(&chart).map_err(|e| Failure::new(ProblemType::Internal, e.to_string()))
 }

@@ -152,6 +152,7 @@ pub fn app(state: AppState) -> Router {
         .route("/v1/analyze", post(routes::analyze))
         .route("/v1/aero", post(routes::aero))
         .route("/v1/estimate", post(routes::estimate))
+        .route("/v1/simulate", post(routes::simulate))
         .route("/v1/sweep", post(sweep::sweep))
         .route_layer(axum::middleware::from_fn_with_state(
             state.clone(),

@@ -18,6 +18,7 @@ use crate::wire::FieldError;
         routes::analyze,
         routes::aero,
         routes::estimate,
+        routes::simulate,
         super::sweep::sweep,
         routes::atmosphere_at,
         routes::reference_example,

@@ -17,6 +17,7 @@ use crate::reference;
 use crate::run::{self, Deadline};
 use crate::wire::InputError;
 use crate::wire::atmosphere::AtmosphereResponse;
+use crate::wire::dynamics::{SimulateRequest, SimulateResponse, SimulationLimits};
 use crate::wire::estimate::EstimateResponse;
 use crate::wire::request::AnalysisRequest;
 use crate::wire::response::AnalysisResponse;
@@ -83,6 +84,73 @@ pub async fn analyze(
     })
     .await?;
     Ok(Json(response))
+}
+
+/// The output format of `/v1/simulate`.
+#[derive(Debug, Clone, Copy, Default, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SimulationFormat {
+    /// The states over time as JSON (`SimulateResponse`).
+    #[default]
+    Json,
+    /// One row per sample: `time_s`, each state, then the outputs.
+    Csv,
+    /// A plot of the angles over time.
+    Svg,
+}
+
+/// Query of the simulate endpoint.
+#[derive(Debug, Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
+pub struct SimulateQuery {
+    /// `json` (default), `csv` or `svg`.
+    #[serde(default)]
+    format: SimulationFormat,
+}
+
+/// Nonlinear simulation about the trim: a perturbation (along a mode, or of named states) or a gust, states over time.
+#[utoipa::path(
+    post, path = "/v1/simulate", tag = "analysis",
+    params(SimulateQuery),
+    request_body(content = SimulateRequest, description = "A design candidate and the motion to simulate", example = json!(crate::reference::simulate_request())),
+    responses(
+        (status = 200, description = "States over time (JSON; CSV or SVG with `format`)", body = SimulateResponse),
+        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request, or no equilibrium (with diagnostics)", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "The solve or the integration passed the service's deadline", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+pub async fn simulate(
+    State(state): State<AppState>,
+    Query(query): Query<SimulateQuery>,
+    JsonBody(request): JsonBody<SimulateRequest>,
+) -> Result<Response, Problem> {
+    let limits = state.config.analysis_limits();
+    let format = query.format;
+    let response = solve(&state, move |deadline| {
+        let r = run::simulate(
+            &request,
+            &limits,
+            &SimulationLimits::default(),
+            Some(deadline),
+        )?;
+        Ok(match format {
+            SimulationFormat::Json => Json(r).into_response(),
+            SimulationFormat::Csv => {
+                let text = r.to_csv().map_err(|_| Problem::internal())?;
+                ([(axum::http::header::CONTENT_TYPE, "text/csv")], text).into_response()
+            }
+            SimulationFormat::Svg => {
+                let svg = run::simulation_svg(&r)?;
+                ([(axum::http::header::CONTENT_TYPE, "image/svg+xml")], svg).into_response()
+            }
+        })
+    })
+    .await?;
+    Ok(response)
 }
 
 /// The vortex-lattice method alone at one condition.

@@ -8,8 +8,9 @@
 use std::collections::BTreeMap;
 
 use sailtrim_physics::Vec3;
-use sailtrim_physics::analysis::Options;
+use sailtrim_physics::analysis::{DynamicsRequest, Options};
 use sailtrim_physics::atmosphere::GravityModel;
+use sailtrim_physics::dynamics::InertiaInput;
 use sailtrim_physics::equilibrium::optimum::ControlVariable as PhysicsVariable;
 use sailtrim_physics::equilibrium::{
     BalloonMass, BalloonSpec, ControlMode as PhysicsMode, DerivativeModel, Input, Inputs,
@@ -67,7 +68,15 @@ impl AnalysisRequest {
     ) -> Result<Converted, InputError> {
         let mut errors = Vec::new();
         let inputs = self.inputs(limits, &mut errors);
-        let options = self.options();
+        let mut options = self.options();
+        if self.dynamics {
+            options.dynamics = self
+                .inertia_input(&mut errors)
+                .map(|inertia| DynamicsRequest {
+                    inertia,
+                    ..DynamicsRequest::default()
+                });
+        }
         // The rules that need no lattice first: a bad request costs no meshing.
         if let Some(Err(e)) = inputs.as_ref().map(Inputs::validate) {
             errors.extend(self.fields(&e));
@@ -87,6 +96,23 @@ impl AnalysisRequest {
             ));
         }
         Ok(Converted { problem, options })
+    }
+
+    /// The sail's inertia input for the dynamics; `None` (with the shape
+    /// error) when both forms are given.
+    pub fn inertia_input(&self, shape: &mut Vec<FieldError>) -> Option<InertiaInput> {
+        match (&self.sail.inertia_kg_m2, &self.sail.mass_avl) {
+            (Some(t), None) => Some(InertiaInput::Components(t.components())),
+            (None, Some(text)) => Some(InertiaInput::AvlMass(text.clone())),
+            (None, None) => Some(InertiaInput::Estimate),
+            (Some(_), Some(_)) => {
+                shape.push(field(
+                    "/sail",
+                    "give at most one of `inertia_kg_m2` or `mass_avl`",
+                ));
+                None
+            }
+        }
     }
 
     /// The physics' issues as the request's fields.

@@ -10,6 +10,7 @@
 pub mod atmosphere;
 pub mod convert;
 pub mod diagnostics;
+pub mod dynamics;
 pub mod estimate;
 pub mod finite;
 pub mod geometry;

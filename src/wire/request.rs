@@ -62,6 +62,9 @@ pub struct AnalysisRequest {
     /// Caps of the equilibrium solver.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub solver: Option<Solver>,
+    /// Also linearize the motion of balloon + tether + sail about the equilibrium and report its modes (`dynamics` and `stability.dynamically_stable` in the answer); off by default.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub dynamics: bool,
 }
 
 /// The sail: mass properties, attachment, geometry and limits.
@@ -92,6 +95,12 @@ pub struct Sail {
     /// Fixed deflections of the geometry's other controls, by name, degrees, within ±45.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub controls_deg: BTreeMap<String, f64>,
+    /// For the dynamics: the inertia tensor about the centre of mass, geometry axes (default: estimated from the planform and flagged). Not with `mass_avl`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia_kg_m2: Option<super::dynamics::InertiaTensor>,
+    /// For the dynamics: the text of an AVL `.mass` file, whose total mass and centre of mass must match `mass_kg` and `center_of_mass_m` (within 0.1 % and 1 mm). Not with `inertia_kg_m2`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_avl: Option<String>,
 }
 
 /// The balloon: a constant-volume sphere. Give `mass_kg` or `float_altitude_m`,

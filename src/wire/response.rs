@@ -16,6 +16,7 @@ use sailtrim_physics::equilibrium::StopReason;
 use sailtrim_physics::equilibrium::optimum::{Binding, ControlVariable as PhysicsVariable};
 use sailtrim_physics::equilibrium::{ControlMode as PhysicsMode, Flags as PhysicsFlags};
 
+use super::dynamics::Dynamics;
 use super::estimate::EstimateResponse;
 use super::request::ControlVariable;
 use super::vlm::{AeroDerivatives, Coefficients, Strip};
@@ -45,6 +46,9 @@ pub struct AnalysisResponse {
     /// Control mode `max_cross_wind_drift`: the setting found and what limits it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub optimum: Option<Optimum>,
+    /// With `"dynamics": true`: the inertia used and the modes about the trim.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dynamics: Option<Dynamics>,
 }
 
 /// Trim of the sail.
@@ -136,6 +140,8 @@ pub struct Stability {
     pub stiffness_eigenvalues: Vec<[f64; 2]>,
     /// Statically stable in all three axes (every eigenvalue's real part > 0).
     pub stable: bool,
+    /// Every mode of the motion about the trim that is not neutral decays (`dynamics.modes`); null when dynamics were not requested or could not be computed.
+    pub dynamically_stable: Option<bool>,
 }
 
 /// Where everything is, and the air there.
@@ -334,7 +340,14 @@ impl From<&Analysis> for AnalysisResponse {
                 ground_velocity_east_mps: a.drift.ground_velocity_mps.x,
                 ground_velocity_north_mps: a.drift.ground_velocity_mps.y,
             },
-            stability: stability(&a.stability),
+            stability: Stability {
+                dynamically_stable: a
+                    .dynamics
+                    .as_ref()
+                    .and_then(|d| d.modes.as_ref().ok())
+                    .map(|m| m.dynamically_stable),
+                ..stability(&a.stability)
+            },
             state: (&a.state).into(),
             aero: (&a.aero).into(),
             flags: (&a.equilibrium.flags).into(),
@@ -348,6 +361,7 @@ impl From<&Analysis> for AnalysisResponse {
             },
             tether: a.tether.as_ref().map(TetherReport::from),
             optimum: a.optimum.as_ref().map(Optimum::from),
+            dynamics: a.dynamics.as_ref().map(Dynamics::from),
         }
     }
 }
@@ -402,6 +416,7 @@ fn stability(s: &sailtrim_physics::equilibrium::stability::Stability) -> Stabili
             .map(|c| [c.re, c.im])
             .collect(),
         stable: s.stable,
+        dynamically_stable: None,
     }
 }
 

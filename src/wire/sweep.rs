@@ -91,6 +91,8 @@ pub struct SweepPlan {
     pub points: Vec<PlannedPoint>,
     pub output: SweepOutput,
     pub estimate: bool,
+    /// The base or a point asks for the dynamics: the table gets the least-damped mode's columns.
+    pub dynamics: bool,
     /// The grid's last axis is the control value: neighbours continue from each other.
     pub along_control: bool,
 }
@@ -125,6 +127,12 @@ impl SweepRequest {
             points: range.map(|index| self.point(index, cells)).collect(),
             output: self.output,
             estimate: self.estimate,
+            dynamics: self.base.get("dynamics") == Some(&Value::Bool(true))
+                || self
+                    .candidates
+                    .iter()
+                    .any(|c| c.set.contains_key("/dynamics"))
+                || self.grid.iter().any(|a| a.pointer == "/dynamics"),
             along_control: self
                 .grid
                 .last()
@@ -418,10 +426,35 @@ pub struct PointSummary {
     /// Control mode `max_cross_wind_drift`: the constraint that binds at the optimum.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub binding_constraint: Option<super::response::BindingConstraint>,
+    /// With dynamics: every non-neutral mode decays (`stability.dynamically_stable`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dynamically_stable: Option<bool>,
+    /// With dynamics: the name of the least-damped mode.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_damped_mode: Option<String>,
+    /// With dynamics: the least-damped mode's damping ratio −σ/|λ| (negative when it grows).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_damping_ratio: Option<f64>,
+    /// With dynamics: the least-damped mode's σ, 1/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_damped_real_per_s: Option<f64>,
+    /// With dynamics: the least-damped mode's ω, rad/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_damped_imaginary_per_s: Option<f64>,
+    /// With dynamics: the least-damped mode's period, s (absent for a real mode).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_damped_period_s: Option<f64>,
+    /// With dynamics: the least-damped mode's time to half amplitude, s (absent when it grows).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_damped_time_to_half_s: Option<f64>,
+    /// With dynamics: the least-damped mode's time to double amplitude, s (absent when it decays).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_damped_time_to_double_s: Option<f64>,
 }
 
 impl PointSummary {
     pub fn of(r: &AnalysisResponse) -> PointSummary {
+        let least = r.dynamics.as_ref().and_then(|d| d.least_damped());
         PointSummary {
             alpha_deg: r.trim.alpha_deg,
             elevator_deg: r.trim.elevator_deg,
@@ -449,6 +482,14 @@ impl PointSummary {
             outside_wind_table: r.flags.outside_wind_table,
             iterations: r.solver.iterations,
             binding_constraint: r.optimum.as_ref().map(|o| o.binding_constraint),
+            dynamically_stable: r.stability.dynamically_stable,
+            least_damped_mode: least.map(|m| m.name.clone()),
+            least_damping_ratio: least.map(|m| m.damping_ratio),
+            least_damped_real_per_s: least.map(|m| m.eigenvalue_per_s[0]),
+            least_damped_imaginary_per_s: least.map(|m| m.eigenvalue_per_s[1]),
+            least_damped_period_s: least.and_then(|m| m.period_s),
+            least_damped_time_to_half_s: least.and_then(|m| m.time_to_half_s),
+            least_damped_time_to_double_s: least.and_then(|m| m.time_to_double_s),
         }
     }
 }

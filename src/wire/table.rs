@@ -1,7 +1,8 @@
 //! A sweep's results as one flat table: the CSV of `sailtrim sweep` and of
 //! the studies. One row per point, in input order: its index and candidate,
 //! one column per JSON pointer the sweep sets, the headline numbers of the
-//! analysis, the closed-form estimate when asked for, and the error of a
+//! analysis, the least-damped mode when the sweep asks for dynamics, the
+//! closed-form estimate when asked for, and the error of a
 //! failed point.
 
 use serde_json::{Map, Value};
@@ -16,11 +17,24 @@ const ESTIMATE_COLUMNS: [&str; 4] = [
     "closed_form_drift_mps",
 ];
 
+/// The least-damped mode's columns (a sweep with dynamics), from the summary.
+const DYNAMICS_COLUMNS: [&str; 8] = [
+    "dynamically_stable",
+    "least_damped_mode",
+    "least_damping_ratio",
+    "least_damped_real_per_s",
+    "least_damped_imaginary_per_s",
+    "least_damped_period_s",
+    "least_damped_time_to_half_s",
+    "least_damped_time_to_double_s",
+];
+
 /// The table's layout for one sweep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Columns {
     coordinates: Vec<String>,
     estimate: bool,
+    dynamics: bool,
 }
 
 impl Columns {
@@ -36,6 +50,7 @@ impl Columns {
         Columns {
             coordinates,
             estimate: plan.estimate,
+            dynamics: plan.dynamics,
         }
     }
 
@@ -43,7 +58,7 @@ impl Columns {
         let mut h = vec!["index".to_string(), "candidate".to_string()];
         h.extend(self.coordinates.iter().cloned());
         h.push("status".into());
-        h.extend(summary_keys());
+        h.extend(self.summary_columns());
         if self.estimate {
             h.extend(ESTIMATE_COLUMNS.iter().map(|s| s.to_string()));
         }
@@ -71,7 +86,7 @@ impl Columns {
             })
             .unwrap_or_default();
         row.extend(
-            summary_keys()
+            self.summary_columns()
                 .iter()
                 .map(|k| values.get(k).map(cell).unwrap_or_default()),
         );
@@ -103,6 +118,21 @@ impl Columns {
             }
         }
         row
+    }
+}
+
+impl Columns {
+    /// The summary's columns: the headline numbers, and the least-damped
+    /// mode's when the sweep has dynamics.
+    fn summary_columns(&self) -> Vec<String> {
+        let mut keys: Vec<String> = summary_keys()
+            .into_iter()
+            .filter(|k| !DYNAMICS_COLUMNS.contains(&k.as_str()))
+            .collect();
+        if self.dynamics {
+            keys.extend(DYNAMICS_COLUMNS.iter().map(|s| s.to_string()));
+        }
+        keys
     }
 }
 
@@ -143,6 +173,14 @@ fn summary_keys() -> Vec<String> {
         outside_wind_table: false,
         iterations: 0,
         binding_constraint: Some(super::response::BindingConstraint::None),
+        dynamically_stable: Some(false),
+        least_damped_mode: Some(String::new()),
+        least_damping_ratio: Some(0.0),
+        least_damped_real_per_s: Some(0.0),
+        least_damped_imaginary_per_s: Some(0.0),
+        least_damped_period_s: Some(0.0),
+        least_damped_time_to_half_s: Some(0.0),
+        least_damped_time_to_double_s: Some(0.0),
     };
     match serde_json::to_value(probe) {
         Ok(Value::Object(m)) => m.keys().cloned().collect(),

@@ -729,7 +729,9 @@ fn the_analysis_reports_the_modes_only_when_asked_and_refuses_a_bad_tensor_befor
         ..Options::default()
     };
     let a = analysis::analyze(&p, &asked).expect("analysis with dynamics");
-    let modes = a.dynamics.expect("asked for").expect("modes");
+    let report = a.dynamics.expect("asked for");
+    assert_eq!(report.inertia.source, InertiaSource::PlanformEstimate);
+    let modes = report.modes.expect("modes");
     let direct = dynamics::modes(
         &p,
         &eq,

@@ -18,7 +18,7 @@ pub use error::{AnalysisError, NoEquilibrium, NoEquilibriumReason};
 pub use estimate::{ClosedFormEstimate, ClosedFormStability, ClosedTrim, estimate};
 pub use report::{AeroReport, Drift, Guidance, Side, StateReport, TetherPoint, TetherReport, Trim};
 
-use crate::dynamics::{self, DynamicsError, DynamicsOptions, InertiaInput, Modes};
+use crate::dynamics::{self, DynamicsError, DynamicsOptions, Inertia, InertiaInput, Modes};
 use crate::equilibrium::optimum::{Binding, ControlVariable, maximize_cross_wind_drift};
 use crate::equilibrium::stability::{self, Stability};
 use crate::equilibrium::{ControlMode, Equilibrium, Problem, SolverOptions, State};
@@ -31,6 +31,16 @@ pub struct DynamicsRequest {
     pub inertia: InertiaInput,
     /// The dynamic model's choices (the physical model by default).
     pub model: DynamicsOptions,
+}
+
+/// The dynamics of an analysis: the mass properties used and the modes.
+#[derive(Debug, Clone)]
+pub struct DynamicsReport {
+    /// The sail's mass properties (with where they came from).
+    pub inertia: Inertia,
+    /// The modes about the trim, or why the dynamics could not be
+    /// linearized there (the equilibrium stands either way).
+    pub modes: Result<Modes, DynamicsError>,
 }
 
 /// What to analyse besides the equilibrium, and how to solve it.
@@ -79,10 +89,9 @@ pub struct Analysis {
     /// With [`Options::closed_form`]: the closed forms, or why the problem
     /// has none (the analysis itself stands either way).
     pub closed_form: Option<Result<ClosedFormEstimate, NoEquilibrium>>,
-    /// With [`Options::dynamics`]: the modes about the trim, or why the
-    /// dynamics could not be linearized there (the equilibrium stands
-    /// either way; a bad inertia input is refused before solving instead).
-    pub dynamics: Option<Result<Modes, DynamicsError>>,
+    /// With [`Options::dynamics`]: the inertia and the modes about the
+    /// trim (a bad inertia input is refused before solving instead).
+    pub dynamics: Option<DynamicsReport>,
 }
 
 /// Analyses `problem`.
@@ -98,9 +107,10 @@ pub fn analyze_from(
     previous: Option<&State>,
 ) -> Result<Analysis, AnalysisError> {
     problem.validate()?;
-    if let Some(d) = &options.dynamics {
-        dynamics::resolve_inertia(problem, &d.inertia)?;
-    }
+    let inertia = match &options.dynamics {
+        Some(d) => Some(dynamics::resolve_inertia(problem, &d.inertia)?),
+        None => None,
+    };
     // The closed forms of the problem as given (a search's starting point, not its result).
     let closed_form = match options.closed_form.then(|| estimate(problem)) {
         None => None,
@@ -148,13 +158,16 @@ pub fn analyze_from(
         report.guidance_lost_n =
             Some(massless_guidance.cross_wind_force_n - guidance.cross_wind_force_n);
     }
-    let dynamics = options
-        .dynamics
-        .as_ref()
-        .map(|d| dynamics::modes(problem, &equilibrium, &d.inertia, &d.model));
-    if let Some(Err(DynamicsError::Input(e))) = &dynamics {
-        return Err(e.clone().into());
-    }
+    let dynamics = match (&options.dynamics, inertia) {
+        (Some(d), Some(inertia)) => {
+            let modes = dynamics::modes(problem, &equilibrium, &d.inertia, &d.model);
+            if let Err(DynamicsError::Input(e)) = &modes {
+                return Err(e.clone().into());
+            }
+            Some(DynamicsReport { inertia, modes })
+        }
+        _ => None,
+    };
     Ok(Analysis {
         dynamics,
         trim: Trim::of(&equilibrium.state, &frame),

@@ -520,6 +520,11 @@ impl<'a> Dynamics<'a> {
     pub fn inertia(&self) -> &Inertia {
         &self.inertia
     }
+
+    /// The model's states as (name, unit), in the order of the state vector.
+    pub fn state_names(&self) -> &'static [(&'static str, &'static str)] {
+        self.model.state_names()
+    }
 }
 
 /// The real part of a mode's eigenvector scaled to `amplitude_rad` on its

@@ -125,7 +125,9 @@ pub struct Trajectory {
 }
 
 impl SimulationInput {
-    pub(crate) fn validate(&self) -> Result<(), DynamicsError> {
+    /// Checks the times, the step count against its cap and the gust (the
+    /// perturbation's state names are checked against the model when it runs).
+    pub fn check(&self) -> Result<(), DynamicsError> {
         let bad = |field, reason: &str| {
             Err(DynamicsError::Invalid {
                 field,
@@ -161,7 +163,7 @@ pub(crate) fn integrate(
     x0: DVector<f64>,
     input: &SimulationInput,
 ) -> Result<Trajectory, DynamicsError> {
-    input.validate()?;
+    input.check()?;
     let h = input.time_step_s;
     let steps = (input.duration_s / h).ceil() as usize;
     let every = ((input.output_interval_s / h).round() as usize).max(1);
