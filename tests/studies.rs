@@ -312,3 +312,61 @@ fn the_committed_tables_are_what_the_code_gives() {
         }
     }
 }
+
+/// Issue 13: statically stable is not dynamically stable. On the reference
+/// sail at CL 0.8, every centre of mass from 30 % to 100 % of the span has a
+/// positive static margin for every tether position, yet with the mass far
+/// out (≥ 80 % of the span) a roll oscillation grows; with the mass at
+/// 40–70 % of the span every mode decays, the least-damped one the lightly
+/// damped yaw of the sail about its normal.
+#[test]
+fn a_statically_stable_sail_can_be_dynamically_unstable() {
+    let t = table("dynamic-stability");
+    let v = View { t };
+    let mut disagree = 0;
+    for tether in v.keys("/sail/tether_point_m/0") {
+        let rows: Vec<&Vec<String>> = t
+            .rows
+            .iter()
+            .filter(|r| v.text(r, "/sail/tether_point_m/0") == tether)
+            .collect();
+        assert_eq!(rows.len(), 9);
+        for r in &rows {
+            assert_eq!(v.text(r, "status"), "ok", "tether {tether} row {}", r[0]);
+            let arm = v.get(r, "mass_arm_m");
+            let margin = v.get(r, "static_margin");
+            let zeta = v.get(r, "least_damping_ratio");
+            let dynamic = v.text(r, "dynamically_stable") == "true";
+            // The verdict and the least damping ratio say the same thing.
+            assert_eq!(dynamic, zeta > 0.0, "row {}", r[0]);
+            if arm >= 6.3 {
+                assert!(
+                    margin > 0.1 && !dynamic,
+                    "row {}: margin {margin}, ζ {zeta}",
+                    r[0]
+                );
+                assert!(v.text(r, "least_damped_mode").contains("roll"));
+                disagree += 1;
+            }
+            if (3.1..=5.7).contains(&arm) {
+                assert!(
+                    margin > 0.0 && dynamic,
+                    "row {}: margin {margin}, ζ {zeta}",
+                    r[0]
+                );
+                assert!(zeta < 0.01, "row {}: ζ {zeta}", r[0]);
+            }
+        }
+        // Moving the mass out from 80 % to 100 % of the span, the roll mode's
+        // damping falls further while the static margin stays well above 0.1.
+        let zeta = v.line(
+            "/sail/tether_point_m/0",
+            &tether,
+            "mass_arm_m",
+            "least_damping_ratio",
+        );
+        let outer: Vec<f64> = zeta.iter().filter(|p| p.0 >= 6.3).map(|p| p.1).collect();
+        assert!(outer.windows(2).all(|w| w[1] < w[0]), "{zeta:?}");
+    }
+    assert_eq!(disagree, 15);
+}

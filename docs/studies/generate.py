@@ -166,6 +166,41 @@ def main():
         ],
     )
 
+    dynamic = copy.deepcopy(base)
+    dynamic["dynamics"] = True
+    dyn = study(
+        dynamic,
+        "Dynamic against static stability: tether chordwise position and spanwise centre of mass (CL 0.8)",
+        "The tether attachment moved along the root chord (0-50 %) and the centre of mass from "
+        "20 % to 100 % of the span (at 30 % of the local chord), for the 50 kg reference sail at "
+        "CL 0.8 with its planform-estimated inertia. Each point has the static margin and the "
+        "damping ratio of its least-damped mode (issue 13): where the two disagree, the static "
+        "margin alone misjudges the design.",
+        {
+            "grid": [
+                {"pointer": "/sail/tether_point_m/0", "values": tethers},
+                {"pointer": "/sail/center_of_mass_m",
+                 "values": [cm_point(ROOT, TIP, SPAN, f) for f in fractions]},
+            ]
+        },
+        [
+            plot("damping", "Least damping ratio", "mass_arm_m", "least_damping_ratio",
+                 "spanwise distance of the centre of mass from the tether, m",
+                 "damping ratio of the least-damped mode",
+                 series="/sail/tether_point_m/0", series_label="tether at x = {} m"),
+            plot("margin", "Static margin", "mass_arm_m", "static_margin",
+                 "spanwise distance of the centre of mass from the tether, m",
+                 "static margin, chords",
+                 series="/sail/tether_point_m/0", series_label="tether at x = {} m"),
+            plot("map", "Least damping ratio against static margin", "static_margin",
+                 "least_damping_ratio", "static margin, chords",
+                 "damping ratio of the least-damped mode",
+                 series="/sail/tether_point_m/0", series_label="tether at x = {} m"),
+        ],
+    )
+    dyn["sweep"]["estimate"] = False
+    studies["dynamic-stability"] = dyn
+
     for name, s in studies.items():
         with open(f"{out}/{name}.json", "w", encoding="utf-8") as f:
             json.dump(s, f, indent=1, ensure_ascii=False)
