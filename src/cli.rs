@@ -6,13 +6,10 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
 
-use sailtrim_physics::geometry::GeometryLimits;
-
 use crate::reference;
 use crate::run;
-use crate::serve::ServeArgs;
+use crate::serve::{RequestLimits, ServeArgs};
 use crate::sweep::SweepSettings;
-use crate::wire::convert::AnalysisLimits;
 use crate::wire::diagnostics::{Failure, ProblemType};
 use crate::wire::dynamics::{SimulateRequest, SimulationLimits};
 use crate::wire::geometry::Geometry;
@@ -20,7 +17,7 @@ use crate::wire::request::AnalysisRequest;
 use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResult};
 use crate::wire::table;
 use crate::wire::vlm::VlmRequest;
-use crate::wire::{InputError, from_json};
+use crate::wire::{InputError, from_json_strict};
 
 #[derive(Debug, Parser)]
 #[command(
@@ -67,11 +64,15 @@ pub enum Command {
         /// Also the modes of the motion about the trim (as `"dynamics": true`).
         #[arg(long)]
         dynamics: bool,
+        #[command(flatten)]
+        limits: RequestLimits,
     },
     /// The modes of the motion about the trim, as a table (the analysis with `--dynamics`).
     Modes {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
         file: Option<String>,
+        #[command(flatten)]
+        limits: RequestLimits,
     },
     /// Nonlinear simulation about the trim (the body of `POST /v1/simulate`).
     Simulate(SimulateArgs),
@@ -79,6 +80,8 @@ pub enum Command {
     Estimate {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
         file: Option<String>,
+        #[command(flatten)]
+        limits: RequestLimits,
     },
     /// A parametric sweep (the body of `POST /v1/sweep`), written as CSV, NDJSON or JSON.
     Sweep(SweepArgs),
@@ -109,9 +112,9 @@ pub struct SweepArgs {
     /// Most points accepted.
     #[arg(long, default_value_t = 100_000)]
     pub max_points: usize,
-    /// Longest one point may take, s.
-    #[arg(long, default_value_t = 60.0)]
-    pub point_deadline_s: f64,
+    /// The limits of each point, as the service's (the deadline is per point).
+    #[command(flatten)]
+    pub limits: RequestLimits,
     /// Run only shard I of N (a contiguous block of the points; indices are kept),
     /// e.g. `--shard $(JOB_COMPLETION_INDEX)/100` in a Kubernetes Indexed Job.
     #[arg(long, value_name = "I/N")]
@@ -128,6 +131,8 @@ pub struct SimulateArgs {
     /// Write here instead of standard output.
     #[arg(long, short)]
     pub output: Option<PathBuf>,
+    #[command(flatten)]
+    pub limits: RequestLimits,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -182,9 +187,8 @@ pub struct VlmArgs {
     /// Trim this control to Cm = 0 at the given α.
     #[arg(long)]
     pub trim: Option<String>,
-    /// Most panels accepted.
-    #[arg(long, default_value_t = GeometryLimits::default().max_panels)]
-    pub max_panels: usize,
+    #[command(flatten)]
+    pub limits: RequestLimits,
 }
 
 /// Why a command failed.
@@ -313,47 +317,61 @@ pub fn run(command: Command) -> Result<String, CliError> {
             ExampleKind::Vlm => Ok(to_json(&reference::vlm_request())),
         },
         Command::Vlm(args) => vlm(args),
-        Command::Estimate { file } => {
+        Command::Estimate { file, limits } => {
             let request = analysis_request(file)?;
+            let deadline = deadline(&limits)?;
             Ok(to_json(&run::estimate(
                 &request,
-                &AnalysisLimits::default(),
-                None,
+                &limits.analysis(),
+                Some(deadline),
             )?))
         }
-        Command::Analyze { file, dynamics } => {
+        Command::Analyze {
+            file,
+            dynamics,
+            limits,
+        } => {
             let mut request = analysis_request(file)?;
             request.dynamics |= dynamics;
-            let (response, _) = run::analysis(&request, &AnalysisLimits::default(), None)?;
+            let deadline = deadline(&limits)?;
+            let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
             Ok(to_json(&response))
         }
-        Command::Modes { file } => {
+        Command::Modes { file, limits } => {
             let mut request = analysis_request(file)?;
             request.dynamics = true;
-            let (response, _) = run::analysis(&request, &AnalysisLimits::default(), None)?;
+            let deadline = deadline(&limits)?;
+            let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
             Ok(crate::modes::table(&response))
         }
         Command::Simulate(args) => simulate(&args),
     }
 }
 
+fn deadline(limits: &RequestLimits) -> Result<run::Deadline, CliError> {
+    limits
+        .deadline_from_now()
+        .map_err(|m| InputError::field("--deadline-s", m).into())
+}
+
 fn analysis_request(file: Option<String>) -> Result<AnalysisRequest, CliError> {
     Ok(match file {
-        Some(path) => from_json::<AnalysisRequest>(&read_text(&path)?)?,
+        Some(path) => from_json_strict::<AnalysisRequest>(&read_text(&path)?)?,
         None => reference::analysis_request(),
     })
 }
 
 fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
     let request = match &args.file {
-        Some(path) => from_json::<SimulateRequest>(&read_text(path)?)?,
+        Some(path) => from_json_strict::<SimulateRequest>(&read_text(path)?)?,
         None => reference::simulate_request(),
     };
+    let deadline = deadline(&args.limits)?;
     let r = run::simulate(
         &request,
-        &AnalysisLimits::default(),
+        &args.limits.analysis(),
         &SimulationLimits::default(),
-        None,
+        Some(deadline),
     )?;
     let text = match args.format {
         SimulateFormat::Json => to_json(&r),
@@ -387,7 +405,7 @@ fn vlm(args: VlmArgs) -> Result<String, CliError> {
             trim: None,
         }
     } else if let Some(path) = &args.file {
-        from_json::<VlmRequest>(&read_text(path)?)?
+        from_json_strict::<VlmRequest>(&read_text(path)?)?
     } else {
         reference::vlm_request()
     };
@@ -413,10 +431,9 @@ fn vlm(args: VlmArgs) -> Result<String, CliError> {
     if args.trim.is_some() {
         request.trim = args.trim.clone();
     }
-    let limits = GeometryLimits {
-        max_panels: args.max_panels,
-    };
-    Ok(to_json(&run::aero(&request, &limits, None)?))
+    let deadline = deadline(&args.limits)?;
+    let limits = args.limits.analysis().geometry;
+    Ok(to_json(&run::aero(&request, &limits, Some(deadline))?))
 }
 
 /// Writes rows in input order as the points finish (out of order).
@@ -465,7 +482,7 @@ impl OrderedWriter {
 /// `sailtrim sweep`: runs on this machine's cores with a progress bar on a terminal.
 fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     use std::io::Write;
-    let request: SweepRequest = from_json(&read_text(&args.file)?)?;
+    let request: SweepRequest = from_json_strict(&read_text(&args.file)?)?;
     let shard = match &args.shard {
         None => None,
         Some(spec) => {
@@ -486,9 +503,7 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     };
     let plan = request.plan_shard(args.max_points, shard)?;
     let first = plan.points.first().map_or(0, |p| p.index);
-    if !(args.point_deadline_s.is_finite() && args.point_deadline_s > 0.0) {
-        return Err(InputError::field("--point-deadline-s", "must be a positive number").into());
-    }
+    deadline(&args.limits)?;
     let n = plan.points.len();
     let threads = args.threads.unwrap_or_else(cores).max(1);
     let path = args
@@ -532,8 +547,8 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     let failed = std::sync::atomic::AtomicUsize::new(0);
     let started = std::time::Instant::now();
     let settings = SweepSettings {
-        limits: AnalysisLimits::default(),
-        point_deadline_s: args.point_deadline_s,
+        limits: args.limits.analysis(),
+        point_deadline_s: args.limits.deadline_s,
         deadline: None,
         stop: None,
     };

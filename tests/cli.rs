@@ -575,3 +575,93 @@ fn the_best_control_setting_reports_what_binds() {
         &["/control/value"],
     );
 }
+
+/// The README's settings table and `sailtrim serve`'s definition agree: every
+/// flag has a row with its environment variable, and each row's default is
+/// the definition's (the one place defaults are written).
+#[test]
+fn the_readme_settings_table_is_the_command_line_definition() {
+    use clap::Args;
+    let readme = include_str!("../README.md");
+    let command = sailtrim::serve::ServeArgs::augment_args(clap::Command::new("serve"));
+    let rows: Vec<Vec<&str>> = readme
+        .lines()
+        .filter(|l| l.starts_with("| `--"))
+        .map(|l| l.trim_matches('|').split('|').map(str::trim).collect())
+        .collect();
+    let mut seen = 0;
+    for arg in command.get_arguments() {
+        let Some(long) = arg.get_long() else { continue };
+        if long == "help" {
+            continue;
+        }
+        seen += 1;
+        let env = arg.get_env().map(|e| e.to_string_lossy().into_owned());
+        let name = format!("`--{long}` / `{}`", env.clone().unwrap_or_default());
+        let row = rows
+            .iter()
+            .find(|r| r[0] == name)
+            .unwrap_or_else(|| panic!("README has no settings row {name}"));
+        let written = row[1].trim_matches('`').replace([' ', '\u{202f}'], "");
+        let written = written.replace("1MiB", &(1u64 << 20).to_string());
+        match arg.get_default_values().first() {
+            Some(d) => {
+                let d = d.to_string_lossy();
+                let same = written == d
+                    || matches!((written.parse::<f64>(), d.parse::<f64>()), (Ok(a), Ok(b)) if a == b);
+                assert!(same, "{name}: README says {written}, the definition {d}");
+            }
+            None => assert!(
+                written.parse::<f64>().is_err(),
+                "{name}: README gives {written} but the definition has no default"
+            ),
+        }
+    }
+    assert_eq!(seen, rows.len(), "a README row names no flag");
+}
+
+/// Defaults parse on their own, without the environment, into a valid configuration.
+#[test]
+fn the_serve_defaults_are_a_valid_configuration() {
+    let config = sailtrim::serve::ServeArgs::defaults()
+        .config()
+        .expect("valid defaults");
+    assert_eq!(config.deadline_s, 10.0);
+    assert_eq!(config.workers, sailtrim::serve::cores());
+    assert_eq!(config.queue, config.workers);
+}
+
+/// The command line holds a request to the service's limits, overridable by
+/// flags: a deadline (exit 4), a panel count (exit 2 naming the limit).
+#[test]
+fn the_commands_have_the_service_limits_and_flags_to_change_them() {
+    let out = sailtrim(&["analyze", "--deadline-s", "0.000001"], None);
+    assert_eq!(
+        out.status.code(),
+        Some(4),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = sailtrim(&["vlm", "--max-panels", "100"], None);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("100"), "{err}");
+    let out = sailtrim(&["analyze", "--deadline-s", "-1"], None);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--deadline-s"));
+    // The default limit is the service's 4000 panels, not the library's.
+    let avl = include_str!("../crates/sailtrim-physics/tests/data/avl/rect_ar6.avl").replacen(
+        "16           1.0     60         1.0",
+        "16           1.0     600        1.0",
+        1,
+    );
+    let dir = std::env::temp_dir().join(format!("sailtrim-cli-limits-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temp dir");
+    let path = dir.join("big.avl");
+    std::fs::write(&path, avl).expect("written");
+    let out = sailtrim(&["vlm", "--avl", path.to_str().expect("utf-8 path")], None);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("9600") && err.contains("4000"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

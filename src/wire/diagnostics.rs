@@ -23,6 +23,7 @@ pub enum ProblemType {
     ShuttingDown,
     Overloaded,
     BodyTooLarge,
+    BodyTimeout,
     UnsupportedMediaType,
     NotFound,
     MethodNotAllowed,
@@ -31,7 +32,7 @@ pub enum ProblemType {
 
 impl ProblemType {
     /// Every kind, for the contract and for tests.
-    pub const ALL: [ProblemType; 11] = [
+    pub const ALL: [ProblemType; 12] = [
         ProblemType::MalformedJson,
         ProblemType::InvalidRequest,
         ProblemType::NoEquilibrium,
@@ -39,6 +40,7 @@ impl ProblemType {
         ProblemType::ShuttingDown,
         ProblemType::Overloaded,
         ProblemType::BodyTooLarge,
+        ProblemType::BodyTimeout,
         ProblemType::UnsupportedMediaType,
         ProblemType::NotFound,
         ProblemType::MethodNotAllowed,
@@ -55,6 +57,7 @@ impl ProblemType {
             ProblemType::ShuttingDown => ("shutting-down", "Shutting down", 503),
             ProblemType::Overloaded => ("overloaded", "Overloaded", 503),
             ProblemType::BodyTooLarge => ("body-too-large", "Body too large", 413),
+            ProblemType::BodyTimeout => ("body-timeout", "Request body timeout", 408),
             ProblemType::UnsupportedMediaType => {
                 ("unsupported-media-type", "Unsupported media type", 415)
             }
