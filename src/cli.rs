@@ -11,6 +11,7 @@ use crate::run;
 use crate::serve::{RequestLimits, ServeArgs};
 use crate::sweep::SweepSettings;
 use crate::wire::diagnostics::{Failure, ProblemType};
+use crate::wire::dynamics::{SimulateRequest, SimulationLimits};
 use crate::wire::geometry::Geometry;
 use crate::wire::request::AnalysisRequest;
 use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResult};
@@ -60,9 +61,21 @@ pub enum Command {
     Analyze {
         /// JSON request file (`-` for standard input); absent: the reference design.
         file: Option<String>,
+        /// Also the modes of the motion about the trim (as `"dynamics": true`).
+        #[arg(long)]
+        dynamics: bool,
         #[command(flatten)]
         limits: RequestLimits,
     },
+    /// The modes of the motion about the trim, as a table (the analysis with `--dynamics`).
+    Modes {
+        /// JSON analysis request (`-` for standard input); absent: the reference design.
+        file: Option<String>,
+        #[command(flatten)]
+        limits: RequestLimits,
+    },
+    /// Nonlinear simulation about the trim (the body of `POST /v1/simulate`).
+    Simulate(SimulateArgs),
     /// The chapter-3 closed forms for a design candidate (no vortex lattice).
     Estimate {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
@@ -106,6 +119,30 @@ pub struct SweepArgs {
     /// e.g. `--shard $(JOB_COMPLETION_INDEX)/100` in a Kubernetes Indexed Job.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
+}
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// JSON simulation request (`-` for standard input); absent: the reference design along its first mode.
+    pub file: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    pub format: SimulateFormat,
+    /// Write here instead of standard output.
+    #[arg(long, short)]
+    pub output: Option<PathBuf>,
+    #[command(flatten)]
+    pub limits: RequestLimits,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SimulateFormat {
+    /// The response of `POST /v1/simulate`.
+    Json,
+    /// One row per sample: time, states, outputs.
+    Csv,
+    /// A plot of the angles over time.
+    Svg,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -289,12 +326,25 @@ pub fn run(command: Command) -> Result<String, CliError> {
                 Some(deadline),
             )?))
         }
-        Command::Analyze { file, limits } => {
-            let request = analysis_request(file)?;
+        Command::Analyze {
+            file,
+            dynamics,
+            limits,
+        } => {
+            let mut request = analysis_request(file)?;
+            request.dynamics |= dynamics;
             let deadline = deadline(&limits)?;
             let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
             Ok(to_json(&response))
         }
+        Command::Modes { file, limits } => {
+            let mut request = analysis_request(file)?;
+            request.dynamics = true;
+            let deadline = deadline(&limits)?;
+            let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
+            Ok(crate::modes::table(&response))
+        }
+        Command::Simulate(args) => simulate(&args),
     }
 }
 
@@ -309,6 +359,38 @@ fn analysis_request(file: Option<String>) -> Result<AnalysisRequest, CliError> {
         Some(path) => from_json_strict::<AnalysisRequest>(&read_text(&path)?)?,
         None => reference::analysis_request(),
     })
+}
+
+fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
+    let request = match &args.file {
+        Some(path) => from_json_strict::<SimulateRequest>(&read_text(path)?)?,
+        None => reference::simulate_request(),
+    };
+    let deadline = deadline(&args.limits)?;
+    let r = run::simulate(
+        &request,
+        &args.limits.analysis(),
+        &SimulationLimits::default(),
+        Some(deadline),
+    )?;
+    let text = match args.format {
+        SimulateFormat::Json => to_json(&r),
+        SimulateFormat::Csv => r
+            .to_csv()
+            .map_err(|e| Failure::new(ProblemType::Internal, e.to_string()))?,
+        SimulateFormat::Svg => run::simulation_svg(&r)?,
+    };
+    match &args.output {
+        // `main` ends the output with its own newline.
+        None => Ok(text.trim_end().to_string()),
+        Some(p) => {
+            std::fs::write(p, text).map_err(|source| CliError::Write {
+                path: p.display().to_string(),
+                source,
+            })?;
+            Ok(String::new())
+        }
+    }
 }
 
 fn vlm(args: VlmArgs) -> Result<String, CliError> {

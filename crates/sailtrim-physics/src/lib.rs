@@ -11,6 +11,7 @@ pub mod atmosphere;
 pub mod balloon;
 pub mod check;
 pub mod closed_form;
+pub mod dynamics;
 pub mod equilibrium;
 pub mod frames;
 pub mod geometry;

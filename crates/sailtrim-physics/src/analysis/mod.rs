@@ -3,7 +3,8 @@
 //! tether report from the solve's own cable solution, the guidance a
 //! massless line would give, the guidance and drift in the wind's frame, the
 //! state report, the aerodynamics at the trim and, on request, the
-//! chapter-3 closed forms. The command line, the HTTP service and sweeps
+//! chapter-3 closed forms and the modes of the dynamics about the trim
+//! (issue 13). The command line, the HTTP service and sweeps
 //! all call [`analyze`]; the edge only converts its inputs and outputs.
 //!
 //! The walk of one request is: validated [`Problem`] → [`analyze`] →
@@ -17,12 +18,33 @@ pub use error::{AnalysisError, NoEquilibrium, NoEquilibriumReason};
 pub use estimate::{ClosedFormEstimate, ClosedFormStability, ClosedTrim, estimate};
 pub use report::{AeroReport, Drift, Guidance, Side, StateReport, TetherPoint, TetherReport, Trim};
 
+use crate::dynamics::{self, DynamicsError, DynamicsOptions, Inertia, InertiaInput, Modes};
 use crate::equilibrium::optimum::{Binding, ControlVariable, maximize_cross_wind_drift};
 use crate::equilibrium::stability::{self, Stability};
 use crate::equilibrium::{ControlMode, Equilibrium, Problem, SolverOptions, State};
 
+/// The modes about the trim, and what they need (see [`crate::dynamics`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct DynamicsRequest {
+    /// The sail's mass properties: given, an AVL `.mass` text, or the
+    /// planform estimate.
+    pub inertia: InertiaInput,
+    /// The dynamic model's choices (the physical model by default).
+    pub model: DynamicsOptions,
+}
+
+/// The dynamics of an analysis: the mass properties used and the modes.
+#[derive(Debug, Clone)]
+pub struct DynamicsReport {
+    /// The sail's mass properties (with where they came from).
+    pub inertia: Inertia,
+    /// The modes about the trim, or why the dynamics could not be
+    /// linearized there (the equilibrium stands either way).
+    pub modes: Result<Modes, DynamicsError>,
+}
+
 /// What to analyse besides the equilibrium, and how to solve it.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Options {
     pub solver: SolverOptions,
     /// Find the setting of this control that maximizes the cross-wind
@@ -33,6 +55,9 @@ pub struct Options {
     pub compare_massless: bool,
     /// Add the chapter-3 closed forms of the problem.
     pub closed_form: bool,
+    /// Linearize the dynamics about the equilibrium and report its modes
+    /// (off by default: a plain analysis does no dynamics work at all).
+    pub dynamics: Option<DynamicsRequest>,
 }
 
 /// The setting the search found.
@@ -64,6 +89,9 @@ pub struct Analysis {
     /// With [`Options::closed_form`]: the closed forms, or why the problem
     /// has none (the analysis itself stands either way).
     pub closed_form: Option<Result<ClosedFormEstimate, NoEquilibrium>>,
+    /// With [`Options::dynamics`]: the inertia and the modes about the
+    /// trim (a bad inertia input is refused before solving instead).
+    pub dynamics: Option<DynamicsReport>,
 }
 
 /// Analyses `problem`.
@@ -79,6 +107,10 @@ pub fn analyze_from(
     previous: Option<&State>,
 ) -> Result<Analysis, AnalysisError> {
     problem.validate()?;
+    let inertia = match &options.dynamics {
+        Some(d) => Some(dynamics::resolve_inertia(problem, &d.inertia)?),
+        None => None,
+    };
     // The closed forms of the problem as given (a search's starting point, not its result).
     let closed_form = match options.closed_form.then(|| estimate(problem)) {
         None => None,
@@ -126,7 +158,18 @@ pub fn analyze_from(
         report.guidance_lost_n =
             Some(massless_guidance.cross_wind_force_n - guidance.cross_wind_force_n);
     }
+    let dynamics = match (&options.dynamics, inertia) {
+        (Some(d), Some(inertia)) => {
+            let modes = dynamics::modes(problem, &equilibrium, &d.inertia, &d.model);
+            if let Err(DynamicsError::Input(e)) = &modes {
+                return Err(e.clone().into());
+            }
+            Some(DynamicsReport { inertia, modes })
+        }
+        _ => None,
+    };
     Ok(Analysis {
+        dynamics,
         trim: Trim::of(&equilibrium.state, &frame),
         drift: Drift::of(&equilibrium.state, &frame),
         state: StateReport::of(problem, &equilibrium, &guidance, tether.as_ref()),
