@@ -125,7 +125,7 @@ pub struct SimulateQuery {
 )]
 pub async fn simulate(
     State(state): State<AppState>,
-    Query(query): Query<SimulateQuery>,
+    QueryParams(query): QueryParams<SimulateQuery>,
     JsonBody(request): JsonBody<SimulateRequest>,
 ) -> Result<Response, Problem> {
     let limits = state.config.analysis_limits();
