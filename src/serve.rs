@@ -42,7 +42,12 @@ use crate::api::{AppState, Config, CorsOrigins, app, metrics_app};
 #[derive(Debug, Clone, Args)]
 pub struct RequestLimits {
     /// Per-request deadline, seconds.
-    #[arg(long, env = "SAILTRIM_DEADLINE_S", default_value_t = 10.0)]
+    #[arg(
+        long,
+        env = "SAILTRIM_DEADLINE_S",
+        default_value_t = 10.0,
+        allow_negative_numbers = true
+    )]
     pub deadline_s: f64,
     /// Most lattice panels per request.
     #[arg(long, env = "SAILTRIM_MAX_PANELS", default_value_t = 4000)]

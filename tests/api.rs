@@ -1163,3 +1163,43 @@ async fn an_impossible_design_is_no_equilibrium_on_every_endpoint() {
         assert!(v["diagnostics"]["reason"].is_string(), "{path}: {v}");
     }
 }
+
+/// Wind rows as a mission planner has them: speed and the direction the wind
+/// blows from (meteorological). The reference's westerly shear given that way
+/// gives the same analysis as its components, to 1e-12 (issue 15).
+#[tokio::test]
+async fn a_west_wind_as_speed_and_direction_gives_the_same_analysis_as_its_components() {
+    let components = reference();
+    let mut met = components.clone();
+    for row in met["wind"]["profile"].as_array_mut().unwrap() {
+        let east = row["east_mps"].as_f64().unwrap();
+        assert_eq!(row["north_mps"], json!(0.0), "a west wind");
+        *row = json!({"altitude_m": row["altitude_m"], "speed_mps": east, "direction_deg": 270.0});
+    }
+    let (s1, _, b1) = call(config(), post("/v1/analyze", &components.to_string())).await;
+    let (s2, _, b2) = call(config(), post("/v1/analyze", &met.to_string())).await;
+    assert_eq!(
+        (s1, s2),
+        (StatusCode::OK, StatusCode::OK),
+        "{}",
+        String::from_utf8_lossy(&b2)
+    );
+    let (a, b) = (json_of(&b1), json_of(&b2));
+    for pointer in [
+        "/guidance/cross_wind_force_n",
+        "/drift/cross_wind_mps",
+        "/trim/alpha_deg",
+        "/stability/static_margin",
+    ] {
+        let (x, y) = (a.pointer(pointer), b.pointer(pointer));
+        let (Some(x), Some(y)) = (x.and_then(Value::as_f64), y.and_then(Value::as_f64)) else {
+            continue;
+        };
+        assert!(
+            (x - y).abs() <= 1e-12 * x.abs().max(1.0),
+            "{pointer}: {x} vs {y}"
+        );
+    }
+    assert_eq!(a["guidance"], b["guidance"]);
+    assert_eq!(a["drift"], b["drift"]);
+}

@@ -88,6 +88,11 @@ pub fn from_json<T: DeserializeOwned>(text: &str) -> Result<T, InputError> {
                 return Err(shape::data_error::<T>(text)
                     .unwrap_or_else(|| InputError::Malformed(inner.to_string())));
             }
+            // A data error can come before the end of text that is not JSON
+            // at all (`{"sail": [1, 2`): that is malformed, not a field's fault.
+            if serde_json::from_str::<serde::de::IgnoredAny>(text).is_err() {
+                return Err(InputError::Malformed(inner.to_string()));
+            }
             return Err(InputError::field(
                 to_pointer(e.path()),
                 strip_position(&inner.to_string()),

@@ -616,7 +616,7 @@ mod tests {
 
     #[test]
     fn a_singular_matrix_is_an_error_for_the_blocked_lu() {
-        let mut a = matrix(LU_PANEL + 10);
+        let mut a = matrix(LU_PANEL + 11);
         for i in 0..a.nrows() {
             a[(i, 7)] = 2.0 * a[(i, 3)];
         }
