@@ -569,7 +569,10 @@ mod tests {
     /// large entries sit where `i + 3j ≡ 0 (mod n)`, a permutation only
     /// when 3 does not divide `n`.
     fn matrix(n: usize) -> Mat<f64> {
-        assert!(n % 3 != 0, "the large entries must form a permutation");
+        assert!(
+            !n.is_multiple_of(3),
+            "the large entries must form a permutation"
+        );
         Mat::from_fn(n, n, |i, j| {
             let x = ((i * 7919 + j * 104_729) % 1000) as f64 / 1000.0 - 0.5;
             if (i + 3 * j) % n == 0 { x + 4.0 } else { x }
