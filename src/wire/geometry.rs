@@ -272,6 +272,7 @@ impl GeometryDto {
                             duplicate_sign: c.duplicate_sign,
                         })
                         .collect(),
+                    options: Default::default(),
                 });
             }
             out.push(Surface {
@@ -283,6 +284,7 @@ impl GeometryDto {
                 spanwise_spacing: spacing(s.spanwise_spacing),
                 mirror_y_m: s.mirror_y_m,
                 profile_polar: polar(&s.profile_polar),
+                options: Default::default(),
             });
         }
         Ok(ConvertedGeometry {
@@ -293,6 +295,7 @@ impl GeometryDto {
                     chord_m: reference.chord_m,
                     span_m: reference.span_m,
                     point_m: Vec3::from(reference.point_m),
+                    cd_parasite: 0.0,
                 },
             },
             avl_mach: None,

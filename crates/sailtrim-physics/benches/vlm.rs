@@ -22,6 +22,7 @@ fn rectangle(span_panels: usize, chord_panels: usize) -> Geometry {
         twist_rad: 0.0,
         camber: Camber::FlatPlate,
         controls: vec![],
+        options: Default::default(),
     };
     Geometry {
         surfaces: vec![Surface {
@@ -33,12 +34,14 @@ fn rectangle(span_panels: usize, chord_panels: usize) -> Geometry {
             spanwise_spacing: Spacing::Cosine,
             mirror_y_m: None,
             profile_polar: None,
+            options: Default::default(),
         }],
         reference: Reference {
             area_m2: 6.0,
             chord_m: 1.0,
             span_m: 6.0,
             point_m: Vec3::new(0.25, 0.0, 0.0),
+            cd_parasite: 0.0,
         },
     }
 }

@@ -16,6 +16,7 @@ fn main() {
             twist_rad: 0.0,
             camber: Camber::FlatPlate,
             controls: vec![],
+            options: Default::default(),
         };
         let g = Geometry {
             surfaces: vec![Surface {
@@ -27,12 +28,14 @@ fn main() {
                 spanwise_spacing: Spacing::Cosine,
                 mirror_y_m: None,
                 profile_polar: None,
+                options: Default::default(),
             }],
             reference: Reference {
                 area_m2: 6.0,
                 chord_m: 1.0,
                 span_m: 6.0,
                 point_m: Vec3::new(0.25, 0.0, 0.0),
+                cd_parasite: 0.0,
             },
         };
         let t = std::time::Instant::now();

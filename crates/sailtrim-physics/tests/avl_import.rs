@@ -10,6 +10,9 @@ use sailtrim_physics::Vec3;
 use sailtrim_physics::geometry::avl::{AvlError, AvlFile, parse_avl};
 use sailtrim_physics::geometry::{Camber, GeometryError, Spacing};
 
+#[path = "avl_import/issue12.rs"]
+mod issue12;
+
 fn data(name: &str) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data/avl_import")
@@ -91,6 +94,7 @@ fn a_rectangular_wing_with_yduplicate_becomes_one_mirrored_surface() {
     );
     // AVL's -2.0 ("-sine") bunches towards the last section, i.e. the tip.
     assert_eq!((s.spanwise_panels, s.spanwise_spacing), (20, Spacing::Sine));
+    assert_eq!(f.geometry.reference.cd_parasite, 0.012);
     assert_eq!(s.profile_polar, None);
     assert_eq!(s.sections.len(), 2);
     assert_eq!(s.sections[0].leading_edge_m, Vec3::new(0.0, 0.0, 0.0));
@@ -136,20 +140,18 @@ fn scale_translate_and_angle_apply_to_every_section_of_their_surface() {
 fn naca_camber_is_set_on_the_section_it_follows() {
     let f = parse_ok(&data("controls.avl"));
     let s = &f.geometry.surfaces[0];
-    assert_eq!(
-        s.sections[0].camber,
-        Camber::Naca4 {
-            max_camber: 0.02,
-            max_camber_position: 0.4
+    // AVL tabulates the analytic slope at 50 points and reads it by Akima's
+    // spline: equal to the analytic slope away from the kink at x/c = 0.4.
+    for (k, digits) in [(0, "2412"), (1, "4412")] {
+        let exact = Camber::naca(digits).unwrap();
+        assert!(matches!(s.sections[k].camber, Camber::Table(_)));
+        for x in [0.05, 0.2, 0.6, 0.9] {
+            assert!(
+                (s.sections[k].camber.slope(x) - exact.slope(x)).abs() < 1e-3,
+                "{digits} at {x}"
+            );
         }
-    );
-    assert_eq!(
-        s.sections[1].camber,
-        Camber::Naca4 {
-            max_camber: 0.04,
-            max_camber_position: 0.4
-        }
-    );
+    }
     assert_eq!(
         s.sections[2].camber,
         Camber::FlatPlate,
@@ -163,18 +165,14 @@ fn naca_camber_is_set_on_the_section_it_follows() {
         parse_ok(&short).geometry.surfaces[0].sections[0].camber,
         Camber::FlatPlate
     );
-    let ranged = wing(
-        0,
-        "4 1.0 8 1.0",
-        "SECTION\n0 -1 0 1 0\nNACA\n6409 0.0 1.0\n",
-    );
-    assert_eq!(
-        parse_ok(&ranged).geometry.surfaces[0].sections[0].camber,
-        Camber::Naca4 {
-            max_camber: 0.06,
-            max_camber_position: 0.4
-        }
-    );
+    // Numbers after the designation are ignored (AVL reads one integer);
+    // an x/c range goes on the keyword line and is stretched over the chord.
+    let plain = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nNACA\n6409 0.0 1.0\n");
+    let ranged = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nNACA 0.5 1.0\n6409\n");
+    let slope = |t: &str, x: f64| parse_ok(t).geometry.surfaces[0].sections[0].camber.slope(x);
+    assert!((slope(&plain, 0.2) - Camber::naca("6409").unwrap().slope(0.2)).abs() < 1e-3);
+    // x/c = 0 of the ranged line is x/c = 0.5 of the airfoil.
+    assert!((slope(&ranged, 0.0) - slope(&plain, 0.5)).abs() < 1e-9);
 }
 
 #[test]
@@ -306,21 +304,29 @@ fn a_surface_line_nspan_wins_over_the_sections_and_nspan_0_means_absent() {
 fn spacing_parameters_map_to_the_distribution_avl_draws() {
     // avl_doc: 3.0 equal, 2.0 sine (bunched at the start), 1.0 cosine, 0.0 equal,
     // -1.0 cosine, -2.0 -sine (bunched at the end), -3.0 equal.
-    for (value, expected) in [
-        ("3.0", Spacing::Uniform),
-        ("2.0", Spacing::NegativeSine),
-        ("1.0", Spacing::Cosine),
-        ("0.0", Spacing::Uniform),
-        ("-1.0", Spacing::Cosine),
-        ("-2.0", Spacing::Sine),
-        ("-3.0", Spacing::Uniform),
-        ("2", Spacing::NegativeSine),
+    // Chordwise, AVL's sine spacings (CSPACER) are offset by a quarter
+    // panel, so they stay AVL parameters; blends are AVL parameters too.
+    for (value, chordwise, spanwise) in [
+        ("3.0", Spacing::Uniform, Spacing::Uniform),
+        ("2.0", Spacing::Avl(2.0), Spacing::NegativeSine),
+        ("1.0", Spacing::Cosine, Spacing::Cosine),
+        ("0.0", Spacing::Uniform, Spacing::Uniform),
+        ("-1.0", Spacing::Cosine, Spacing::Cosine),
+        ("-2.0", Spacing::Avl(-2.0), Spacing::Sine),
+        ("-3.0", Spacing::Uniform, Spacing::Uniform),
+        ("2", Spacing::Avl(2.0), Spacing::NegativeSine),
+        ("0.5", Spacing::Avl(0.5), Spacing::Avl(0.5)),
+        ("-1.5", Spacing::Avl(-1.5), Spacing::Avl(-1.5)),
     ] {
         let f = parse_ok(&wing(0, &format!("4 {value} 8 {value}"), ""));
         let s = &f.geometry.surfaces[0];
-        assert_eq!(s.chordwise_spacing, expected, "Cspace {value}");
-        assert_eq!(s.spanwise_spacing, expected, "Sspace {value}");
+        assert_eq!(s.chordwise_spacing, chordwise, "Cspace {value}");
+        assert_eq!(s.spanwise_spacing, spanwise, "Sspace {value}");
     }
+    // AVL's SPACER blends: 1.5 is half cosine, half sine.
+    let blend = Spacing::Avl(1.5).edge(3, 10);
+    let expected = 0.5 * Spacing::Cosine.edge(3, 10) + 0.5 * Spacing::NegativeSine.edge(3, 10);
+    assert!((blend - expected).abs() < 1e-12);
     // sailtrim's Sine is sin(pi t/2), bunched at t = 1; AVL's 2.0 is 1 - cos(theta/2), bunched at 0.
     assert!(Spacing::NegativeSine.edge(1, 10) < 0.1 * Spacing::Sine.edge(1, 10));
 }
@@ -330,18 +336,7 @@ fn spacing_parameters_map_to_the_distribution_avl_draws() {
 
 #[test]
 fn an_unsupported_keyword_is_reported_with_its_line() {
-    let text = format!("{}BODY\nFuselage\n15 1.0\n", header(0));
-    assert_eq!(
-        parse_err(&text),
-        AvlError::UnsupportedKeyword {
-            line: 6,
-            keyword: "BODY".to_string()
-        }
-    );
-
-    for keyword in [
-        "AFILE", "AIRFOIL", "CLAF", "CDCL", "DESIGN", "NOWAKE", "NOALBE", "NOLOAD", "BFILE",
-    ] {
+    for keyword in ["NOWAKE", "CDCL"] {
         let text = wing(
             0,
             "4 1.0 8 1.0",
@@ -350,19 +345,67 @@ fn an_unsupported_keyword_is_reported_with_its_line() {
         let e = parse_err(&text);
         assert_eq!(e.line(), Some(line_of(&text, keyword)), "{keyword}: {e}");
         assert!(
-            matches!(e, AvlError::UnsupportedKeyword { .. }),
+            matches!(e, AvlError::UnsupportedKeyword { keyword: ref k, .. } if k == keyword),
             "{keyword}: {e}"
         );
     }
 
     let unknown = wing(0, "4 1.0 8 1.0", "WINGLET\n");
-    assert_eq!(
+    assert!(matches!(
         parse_err(&unknown),
-        AvlError::UnsupportedKeyword {
-            line: 9,
-            keyword: "WINGLET".to_string()
+        AvlError::UnsupportedKeyword { line: 9, ref keyword, .. } if keyword == "WINGLET"
+    ));
+}
+
+#[test]
+fn a_body_is_skipped_with_a_warning_that_names_it() {
+    let text = format!(
+        "{}BODY\nFuselage\n15 1.0\nTRANSLATE\n-1 0 0\nBFILE\nfuse.dat\nSURFACE\nWing\n4 1 8 1\n\
+         SECTION\n0 0 0 1 0\nSECTION\n0 4 0 1 0\n",
+        header(0)
+    );
+    let f = parse_ok(&text);
+    assert_eq!(f.geometry.surfaces.len(), 1);
+    assert_eq!(f.warnings.len(), 1);
+    let w = &f.warnings[0];
+    assert_eq!((w.line, w.keyword.as_str()), (6, "BODY"));
+    assert!(w.message.contains("\"Fuselage\" is not modelled"), "{}", w.message);
+}
+
+#[test]
+fn an_afile_without_its_text_names_the_line_and_the_file() {
+    let text = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nAFILE\n\"my foil.dat\"\n");
+    assert_eq!(
+        parse_err(&text),
+        AvlError::MissingAirfoil {
+            line: line_of(&text, "\"my foil.dat\""),
+            file: "my foil.dat".into()
         }
     );
+    // A broken file is reported with the AFILE line and the file's own line.
+    let broken = |_: &str| Some("name\n1 0\n0.5 x\n".to_string());
+    let e = sailtrim_physics::geometry::avl::parse_avl_with(&text, &broken).unwrap_err();
+    assert!(matches!(e, AvlError::Airfoil { ref file, .. } if file == "my foil.dat"), "{e}");
+    assert!(e.to_string().contains("line 3"), "{e}");
+}
+
+#[test]
+fn inline_airfoil_coordinates_give_the_same_camber_as_the_file() {
+    let coordinates = "1 0\n0.5 0.06\n0 0\n0.5 -0.02\n1 0\n";
+    let inline = wing(
+        0,
+        "4 1.0 8 1.0",
+        &format!("SECTION\n0 -1 0 1 0\nAIRFOIL\n{coordinates}"),
+    );
+    let file = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nAFILE\nf.dat\n");
+    let airfoils = |_: &str| Some(coordinates.to_string());
+    let a = parse_ok(&inline);
+    let b = sailtrim_physics::geometry::avl::parse_avl_with(&file, &airfoils).unwrap();
+    assert_eq!(
+        a.geometry.surfaces[0].sections[0].camber,
+        b.geometry.surfaces[0].sections[0].camber
+    );
+    assert!(a.geometry.surfaces[0].sections[0].camber.slope(0.2) > 0.0);
 }
 
 #[test]
@@ -499,25 +542,17 @@ fn a_control_before_any_section_is_invalid() {
 }
 
 #[test]
-fn control_lines_need_a_name_and_six_numbers_and_a_trailing_edge_hinge() {
-    let short = wing(
-        0,
-        "4 1.0 8 1.0",
-        "SECTION\n0 -1 0 1 0\nCONTROL\nflap 1.0 0.7\n",
-    );
-    assert!(matches!(
-        parse_err(&short),
-        AvlError::Expected { line: 12, ref what, .. } if what.contains("SgnDup")
-    ));
+fn control_lines_take_avl_defaults_and_leading_edge_hinges() {
+    let short = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nCONTROL\nflap 0.5 0.7\n");
+    let c = &parse_ok(&short).geometry.surfaces[0].sections[0].controls[0];
+    assert_eq!((c.gain, c.hinge_chord_fraction, c.hinge_axis, c.duplicate_sign), (0.5, 0.7, None, 1.0));
     let leading = wing(
         0,
         "4 1.0 8 1.0",
         "SECTION\n0 -1 0 1 0\nCONTROL\nslat 1 -0.2 0 0 0 1\n",
     );
-    assert!(matches!(
-        parse_err(&leading),
-        AvlError::Invalid { line: 12, ref reason } if reason.contains("leading-edge")
-    ));
+    let c = &parse_ok(&leading).geometry.surfaces[0].sections[0].controls[0];
+    assert_eq!(c.hinge_chord_fraction, -0.2);
     // A hinge at the trailing edge fails validation, reported at the CONTROL data line.
     let at_te = wing(
         0,
@@ -537,26 +572,18 @@ fn control_lines_need_a_name_and_six_numbers_and_a_trailing_edge_hinge() {
 }
 
 #[test]
-fn a_blended_or_out_of_range_spacing_is_invalid_and_says_what_is_accepted() {
-    for value in ["0.5", "-1.5", "2.5", "3.5", "-4"] {
+fn an_out_of_range_spacing_is_invalid_and_says_what_is_accepted() {
+    for value in ["3.5", "-4"] {
         let text = wing(0, &format!("4 {value} 8 1.0"), "");
         match parse_err(&text) {
             AvlError::Invalid { line, reason } => {
                 assert_eq!(line, 8, "Cspace {value}");
                 assert!(reason.contains("Cspace"), "{reason}");
-                assert!(reason.contains("accepted values"), "{reason}");
+                assert!(reason.contains("-3.0 ... +3.0"), "{reason}");
             }
             other => panic!("{value}: {other:?}"),
         }
     }
-    let per_section = format!(
-        "{}SURFACE\nWing\n4 1.0\nSECTION\n0 0 0 1 0 8 0.5\nSECTION\n0 4 0 1 0\n",
-        header(0)
-    );
-    assert!(matches!(
-        parse_err(&per_section),
-        AvlError::Invalid { line: 10, ref reason } if reason.contains("Sspace = 0.5")
-    ));
 }
 
 #[test]
@@ -569,14 +596,13 @@ fn sections_need_nspan_when_the_surface_line_has_none() {
         parse_err(&text),
         AvlError::Invalid { line: 10, ref reason } if reason.contains("Nspan")
     ));
+    // Nspan = 0 on a section leaves a gap to the next one, as in AVL.
     let gap = format!(
         "{}SURFACE\nWing\n4 1.0\nSECTION\n0 0 0 1 0 4 1\nSECTION\n0 2 0 1 0 0 1\nSECTION\n0 4 0 1 0\n",
         header(0)
     );
-    assert!(matches!(
-        parse_err(&gap),
-        AvlError::Invalid { line: 12, ref reason } if reason.contains("gap")
-    ));
+    let f = parse_ok(&gap);
+    assert_eq!(f.geometry.surfaces[0].spanwise_panels, 4);
 }
 
 #[test]
@@ -656,7 +682,7 @@ fn panel_counts_that_fail_validation_point_at_the_surface_data_line() {
 
 #[test]
 fn errors_display_their_line() {
-    let text = format!("{}BODY\n", header(0));
+    let text = format!("{}WINGLET\n", header(0));
     assert_eq!(
         parse_err(&text).to_string().split(':').next().unwrap(),
         "line 6"

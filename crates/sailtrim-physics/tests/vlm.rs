@@ -37,6 +37,7 @@ fn section(le: Vec3, chord: f64) -> Section {
         twist_rad: 0.0,
         camber: Camber::FlatPlate,
         controls: vec![],
+        options: Default::default(),
     }
 }
 
@@ -50,6 +51,7 @@ fn surface(sections: Vec<Section>, span: usize, chord: usize, spacing: Spacing) 
         spanwise_spacing: spacing,
         mirror_y_m: None,
         profile_polar: None,
+        options: Default::default(),
     }
 }
 
@@ -59,6 +61,7 @@ fn reference(area_m2: f64, chord_m: f64, span_m: f64, point_m: Vec3) -> Referenc
         chord_m,
         span_m,
         point_m,
+        cd_parasite: 0.0,
     }
 }
 
@@ -568,7 +571,7 @@ fn asymmetric_geometry() -> Geometry {
     let naca = Camber::naca("4412").unwrap();
     let wing_section = |le: Vec3, chord: f64, twist_deg: f64| Section {
         twist_rad: twist_deg.to_radians(),
-        camber: naca,
+        camber: naca.clone(),
         ..section(le, chord)
     };
     let mut aileron = control("aileron", 0.7);
@@ -729,7 +732,7 @@ fn half_wing(spacing: Spacing, spanwise_panels: usize) -> Surface {
     let naca = Camber::naca("2412").unwrap();
     let wing_section = |le: Vec3, chord: f64, twist_deg: f64| Section {
         twist_rad: twist_deg.to_radians(),
-        camber: naca,
+        camber: naca.clone(),
         controls: vec![SectionControl {
             duplicate_sign: -1.0,
             ..control("aileron", 0.75)
@@ -968,7 +971,7 @@ fn moments_about_two_points_differ_by_the_moment_of_the_force() {
 fn lift_converges_as_the_lattice_is_refined() {
     let naca = Camber::naca("4412").unwrap();
     let wing_section = |le: Vec3, chord: f64| Section {
-        camber: naca,
+        camber: naca.clone(),
         ..section(le, chord)
     };
     let cl: Vec<f64> = [(8, 4), (16, 8), (32, 16), (64, 32)]
@@ -1221,7 +1224,7 @@ fn a_high_aspect_ratio_wing_follows_thin_airfoil_theory() {
     let theory = thin_airfoil_zero_lift_angle(|x| naca.slope(x), 0.4);
     let mut g = rectangle(20.0, 40, 16);
     for sec in &mut g.surfaces[0].sections {
-        sec.camber = naca;
+        sec.camber = naca.clone();
     }
     let alpha_l0 = zero_lift_angle(&system(&g));
     assert_rel(

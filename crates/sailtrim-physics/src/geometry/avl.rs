@@ -1,11 +1,13 @@
 //! Import of AVL 3.x geometry files (`.avl`, Drela & Youngren's Athena Vortex
-//! Lattice) into a [`Geometry`].
+//! Lattice) into a [`Geometry`], as AVL 3.52 reads them.
 //!
-//! [`parse_avl`] reads the text of a file (it never opens one) and follows the
-//! format described in AVL's user primer, `avl_doc.txt`, section *Geometry
-//! Input File*. It reads lifting surfaces only, and refuses what it cannot
-//! represent rather than skipping it: every line is either understood or an
-//! [`AvlError`] naming it (1-based line numbers of the original text).
+//! [`parse_avl_with`] reads the text of a file (it never opens one; airfoil
+//! files come from the caller) and follows AVL's `INPUT` (ainput.f) and the
+//! user primer `avl_doc.txt`, section *Geometry Input File*. Every line is
+//! understood, or skipped with a [`Warning`] (a BODY), or an [`AvlError`]
+//! naming it (1-based line numbers of the original text). Anything accepted
+//! but approximated, or where sailtrim's answer may differ from AVL's, is a
+//! [`Warning`] in [`AvlFile::warnings`]: the one place the edge reads them.
 //!
 //! # Lines
 //!
@@ -13,27 +15,27 @@
 //! character is `#` or `!`; everything from a `!` to the end of a line is
 //! ignored too (AVL's `RDLINE`). A `#` later in a line is *not* a comment, as in
 //! AVL, so names may contain it. Numbers are separated by blanks or commas and
-//! may use a Fortran `D` exponent; a data line must hold exactly the numbers
-//! listed below (AVL silently drops some surplus numbers; this importer
-//! reports them).
+//! may use a Fortran `D` exponent. A data line is read for its leading numbers;
+//! whatever follows them (more numbers, or free text such as the `| Mach`
+//! annotations of AVL's samples) is ignored, as AVL's list-directed reads and
+//! `GETFLT` ignore it.
 //!
 //! # Header
 //!
 //! The first five significant lines: title; `Mach`; `iYsym iZsym Zsym`;
 //! `Sref Cref Bref`; `Xref Yref Zref`; then an optional `CDp` line (a line
-//! starting with a number), returned as [`AvlFile::cd_parasite`] (0 when
-//! absent, as in AVL).
+//! starting with a number), returned as [`AvlFile::cd_parasite`] and
+//! [`Reference::cd_parasite`] (0 when absent, as in AVL): the VLM adds it to
+//! CD along the freestream, with no moment (aero.f `AERO`).
 //!
-//! * `iYsym = 0` — no symmetry. `iYsym = 1` (AVL: "case is symmetric about
-//!   Y=0, X-Z plane is a solid wall") is imported as geometry: every surface is
-//!   mirrored about y = 0 (`mirror_y_m = Some(0.0)`). In symmetric flight this
-//!   is the same flow; in sideslip, roll or yaw sailtrim solves the real full
-//!   configuration where AVL would impose symmetry, and an antisymmetric
-//!   control (SgnDup = −1) really deflects antisymmetrically. AVL allows
-//!   YDUPLICATE "_only_ if iYsym = 0", so YDUPLICATE with iYsym = 1 is an
-//!   error. `iYsym = −1` (antisymmetric image) and `iZsym ≠ 0` (ground effect /
-//!   free surface) cannot be represented and are errors. As in AVL only the
-//!   sign of iYsym and iZsym counts.
+//! * `iYsym = 0` — no symmetry. `iYsym = 1` is imported as geometry: every
+//!   surface is mirrored about y = 0 (`mirror_y_m = Some(0.0)`), with a
+//!   [`Warning`]: in symmetric flight this is the same flow; in sideslip, roll
+//!   or yaw sailtrim solves the real full configuration where AVL would
+//!   impose symmetry. YDUPLICATE with iYsym = 1 is an error (AVL refuses
+//!   `YDUPLICATE 0.0`; another plane is not supported either). `iYsym = −1`
+//!   and `iZsym ≠ 0` (ground effect / free surface) cannot be represented
+//!   and are errors. As in AVL only the sign of iYsym and iZsym counts.
 //! * `Sref`, `Cref`, `Bref` must be positive (AVL silently replaces a
 //!   non-positive value by 1; this importer reports it). `0 ≤ Mach < 1`,
 //!   `CDp ≥ 0`.
@@ -42,73 +44,60 @@
 //!
 //! # Keywords
 //!
-//! As in AVL only the first four characters of a keyword count, in any case
-//! (`SURF`, `Sect`, `YDUPLICATE`…), and the rest of a keyword line is ignored
-//! (the doc's `| (keyword)` annotations). Each keyword takes its data from the
-//! next significant line.
+//! As in AVL only the first four characters of a keyword count, in any case,
+//! and the rest of a keyword line is ignored except for the `X1 X2` chord
+//! range of NACA, AIRFOIL and AFILE. Each keyword takes its data from the next
+//! significant line (NOALBE and NOLOAD have none).
 //!
 //! | keyword | data | becomes |
 //! |---|---|---|
 //! | `SURFACE` | name; `Nchord Cspace [Nspan Sspace]` | a [`Surface`] |
-//! | `COMPONENT` / `INDEX` | `Lcomp` | accepted, no effect |
+//! | `COMPONENT` / `INDEX` | `Lcomp` | [`SurfaceOptions::component`]; without it a surface is its own component, numbered as AVL numbers surfaces (images counted), so it can share a number with an explicit `Lcomp` as in AVL |
 //! | `YDUPLICATE` | `Ydupl` | `mirror_y_m = Some(Ydupl)` (not scaled or translated, as in AVL) |
 //! | `SCALE` | `Xscale Yscale Zscale` | applied to every section's leading edge (chord × Xscale), before TRANSLATE |
 //! | `TRANSLATE` | `dX dY dZ` | added to every leading edge |
 //! | `ANGLE` | `dAinc` (degrees) | added to every section's incidence |
+//! | `NOALBE` | — | [`SurfaceOptions::sees_freestream`] = false |
+//! | `NOLOAD` | — | [`SurfaceOptions::counts_loads`] = false |
 //! | `SECTION` | `Xle Yle Zle Chord Ainc [Nspan Sspace]` | a [`Section`]; Ainc degrees → `twist_rad` |
-//! | `NACA` | `dddd [X1 X2]` | [`Camber::naca`]; an x/c range other than 0 1 is refused |
-//! | `CONTROL` | `name gain Xhinge Xhvec Yhvec Zhvec SgnDup` | a [`SectionControl`] on the last SECTION |
+//! | `NACA [X1 X2]` | `dddd` | AVL's tabulated mean line (50 slopes, Akima spline) as a [`Camber::Table`] |
+//! | `AIRFOIL [X1 X2]` | `x y` lines | the mean line of the coordinates ([`super::airfoil`]) |
+//! | `AFILE [X1 X2]` | file name (quotes allowed) | the mean line of the file the caller gives; none is [`AvlError::MissingAirfoil`] |
+//! | `CLAF` | `CLaf` | [`SectionOptions::lift_slope_factor`]; outside 0 … 2 it is 1, with a warning, as AVL does |
+//! | `CONTROL` | `name [gain Xhinge XYZhvec SgnDup]` | a [`SectionControl`] on the last SECTION (AVL's defaults 1, 0, 0 0 0, 1) |
+//! | `DESIGN` | `name [weight]` | nothing, with a warning: AVL's design variables are 0 unless set |
+//! | `BODY` (with `BSEC`, `TRANSLATE`, `SCALE`, `YDUPLICATE`, `BFILE`) | name; `Nbody Bspace` | skipped, with a warning that the body is not modelled |
 //!
 //! SCALE, TRANSLATE and ANGLE act on the whole surface wherever they appear in
 //! it; if one appears twice the last one counts (avl_doc). A non-zero hinge
 //! vector is scaled component-wise by SCALE, as AVL's `MAKESURF` does;
 //! `0 0 0` becomes `hinge_axis: None` (along the hinge line). `gain` is copied
 //! unchanged: AVL's unit is degrees of deflection per unit of control
-//! variable, a pure ratio when the control variable is itself an angle.
-//! A negative Xhinge (AVL's leading-edge control, extent 0..−Xhinge) is
-//! refused. Sections carry no profile drag: `profile_polar: None`, AVL's
-//! default without CDCL.
+//! variable, a pure ratio when the control variable is itself an angle. A
+//! negative Xhinge is AVL's leading-edge control over `0 … −Xhinge` of the
+//! chord. SgnDup is taken per interval from its first section (amake.f).
 //!
-//! Every other keyword — `BODY`, `BSEC`, `BFILE`, `AFILE`, `AIRFOIL`, `CLAF`,
-//! `CDCL`, `DESIGN`, `NOWAKE`, `NOALBE`, `NOLOAD` and anything unknown — is an
-//! [`AvlError::UnsupportedKeyword`] (AVL itself skips unknown lines with a
-//! warning). Keywords out of place (a SECTION before any SURFACE, a NACA or
-//! CONTROL before the surface's first SECTION) are [`AvlError::Invalid`].
+//! `NOWAKE` and `CDCL` are refused ([`AvlError::UnsupportedKeyword`], with the
+//! reason), as is anything unknown (AVL skips unknown lines with a message).
+//! Keywords out of place (a SECTION before any SURFACE, a NACA or CONTROL
+//! before the surface's first SECTION) are [`AvlError::Invalid`].
 //!
 //! # Panelling
 //!
 //! `Nchord` → `chordwise_panels`. If the SURFACE line gives `Nspan` (and it is
-//! not 0, which AVL treats as absent), it is `spanwise_panels` and `Sspace` is
-//! the spanwise spacing. Otherwise every SECTION but the last must give
-//! `Nspan Sspace` (the count of strips from that section to the next; the
-//! last section's are ignored, as in AVL): `spanwise_panels` is their sum and
-//! the spacing is the first section's `Sspace` (the others are read but not
-//! used). A per-section `Nspan` of 0, which leaves a gap in AVL, is refused.
+//! not 0, which AVL treats as absent), the surface gets
+//! [`SpanwiseLayout::WholeSurface`]: the spacing laid once across the whole
+//! surface, the nodes nearest interior sections moved onto them (amake.f).
+//! Otherwise each SECTION but the last gives the strips to the next one
+//! ([`SpanwiseLayout::PerSegment`]; a section without them gives a gap, as
+//! in AVL); the last section's are ignored, as in AVL.
 //!
-//! sailtrim shares a surface's strips among its segments in proportion to
-//! their span (y–z length) and applies the spanwise spacing to each segment
-//! in section order. AVL instead keeps each section's own count, or with a
-//! surface-wide `Nspan` applies the spacing once across the whole surface; the
-//! lattices of multi-segment surfaces therefore differ in detail.
-//!
-//! Spacing parameters map onto [`Spacing`] by the distribution they produce
-//! (avl_doc, *Vortex Lattice Spacing Distributions*; the sine formulas are
-//! those of AVL's `SPACER`):
-//!
-//! | AVL | avl_doc | [`Spacing`] |
-//! |---|---|---|
-//! | `0`, `3`, `−3` | equal | `Uniform` |
-//! | `1`, `−1` | cosine | `Cosine` |
-//! | `2` | sine, bunched at the start (`1 − cos(πt/2)`) | `NegativeSine` |
-//! | `−2` | −sine, bunched at the end (`sin(πt/2)`) | `Sine` |
-//!
-//! (Start and end: first → last section spanwise, leading → trailing edge
-//! chordwise.) Note that the names cross over: AVL's "sine" is sailtrim's
-//! `NegativeSine`. avl_doc: "An intermediate parameter value will result in a
-//! blended distribution" — such blends (e.g. 0.5 or −1.5) have no [`Spacing`]
-//! and are refused, as are values outside AVL's range −3…+3. AVL's chordwise
-//! distributions (`CSPACER`) are also offset by a quarter panel, which
-//! sailtrim's are not.
+//! Spacing parameters map onto [`Spacing`] (avl_doc, *Vortex Lattice Spacing
+//! Distributions*; sgutil.f `SPACER` and `CSPACER`): `0` and `±3` equal →
+//! `Uniform`, `±1` cosine → `Cosine`; spanwise `2` (sine, bunched at the
+//! start) → `NegativeSine` and `−2` → `Sine`; chordwise `±2` and every blend
+//! (e.g. `0.5`, `−1.5`) → [`Spacing::Avl`], which lays AVL's exact
+//! distribution. Values outside −3 … +3 are refused.
 //!
 //! # Validation
 //!
@@ -116,17 +105,36 @@
 //! [`GeometryLimits`]; a [`GeometryError`] is returned as
 //! [`AvlError::Geometry`] with the line the offending value came from: the
 //! SECTION's data line for a leading edge, chord or incidence (the SCALE line
-//! when scaling made a positive chord non-positive), the NACA line for a
+//! when scaling made a positive chord non-positive), the NACA/AFILE line for a
 //! camber, the CONTROL's data line for a control, the SURFACE's `Nchord` line
 //! for panel counts, and the SURFACE keyword line for a surface with fewer
 //! than two sections. A mirrored surface that crosses or lies in its mirror
-//! plane (which would overlap its own image) is refused as well.
+//! plane (which would overlap its own image) is refused as well. Surfaces
+//! lying on each other are refused when the lattice is built
+//! ([`GeometryError::Overlap`]).
 
+use std::sync::Arc;
+
+use super::airfoil::{Airfoil, AirfoilError, AirfoilFormat};
+use super::camber::SlopeTable;
 use super::{
-    Camber, Geometry, GeometryError, GeometryLimits, Reference, Section, SectionControl, Spacing,
-    Surface,
+    Camber, Geometry, GeometryError, GeometryLimits, Reference, Section, SectionControl,
+    SectionOptions, SegmentStrips, Spacing, SpanwiseLayout, Surface, SurfaceOptions,
 };
 use crate::vector::Vec3;
+
+/// Something accepted from the file that sailtrim approximates or leaves
+/// out, or where its answer may differ from AVL's: the edge reports these
+/// beside the results (the `warnings` of [`AvlFile`] are the one place).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Warning {
+    /// 1-based line of the keyword (or data line) concerned.
+    pub line: usize,
+    /// The AVL keyword (`BODY`, `DESIGN`, `AFILE`, …) or header item (`iYsym`).
+    pub keyword: String,
+    /// What is approximated or left out, and its effect.
+    pub message: String,
+}
 
 /// A parsed AVL geometry file.
 #[derive(Debug, Clone, PartialEq)]
@@ -137,20 +145,35 @@ pub struct AvlFile {
     pub mach: f64,
     /// The lifting surfaces and reference quantities, validated.
     pub geometry: Geometry,
-    /// Header `CDp`: profile drag coefficient added at the reference point;
-    /// 0 if the line is absent.
+    /// Header `CDp`: parasite drag coefficient, 0 if the line is absent; also
+    /// in `geometry.reference.cd_parasite`, where the VLM adds it to CD.
     pub cd_parasite: f64,
+    /// What was accepted but approximated or left out, in line order.
+    pub warnings: Vec<Warning>,
 }
 
 /// Why an AVL file was refused. Line numbers are 1-based lines of the text
 /// given to [`parse_avl`], comment and blank lines included.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AvlError {
-    /// A keyword sailtrim does not import (BODY, AFILE, CDCL, …) or does not know.
-    #[error(
-        "line {line}: keyword {keyword} is not supported (sailtrim imports SURFACE, COMPONENT/INDEX, YDUPLICATE, SCALE, TRANSLATE, ANGLE, SECTION, NACA and CONTROL)"
-    )]
-    UnsupportedKeyword { line: usize, keyword: String },
+    /// A keyword sailtrim does not import (NOWAKE, CDCL, …) or does not know.
+    #[error("line {line}: keyword {keyword} is not supported: {reason}")]
+    UnsupportedKeyword {
+        line: usize,
+        keyword: String,
+        reason: String,
+    },
+    /// An `AFILE` whose file text the caller did not provide.
+    #[error("line {line}: AFILE \"{file}\": no text was given for this airfoil file")]
+    MissingAirfoil { line: usize, file: String },
+    /// An airfoil (an `AFILE`'s file, or `AIRFOIL` coordinates) that could not be used.
+    #[error("line {line}: {keyword} \"{file}\": {source}")]
+    Airfoil {
+        line: usize,
+        keyword: String,
+        file: String,
+        source: AirfoilError,
+    },
     /// A line that does not hold what its place in the file calls for.
     #[error("line {line}: expected {what}, found \"{found}\"")]
     Expected {
@@ -175,6 +198,8 @@ impl AvlError {
     pub fn line(&self) -> Option<usize> {
         match self {
             AvlError::UnsupportedKeyword { line, .. }
+            | AvlError::MissingAirfoil { line, .. }
+            | AvlError::Airfoil { line, .. }
             | AvlError::Expected { line, .. }
             | AvlError::Invalid { line, .. }
             | AvlError::Geometry { line, .. } => Some(*line),
@@ -183,9 +208,23 @@ impl AvlError {
     }
 }
 
-/// Parses the text of an AVL geometry file. See the [module documentation](self).
+/// Parses the text of an AVL geometry file that needs no airfoil files (an
+/// `AFILE` is then a [`AvlError::MissingAirfoil`]). See the [module documentation](self).
 pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
+    parse_avl_with(text, &|_| None)
+}
+
+/// Parses the text of an AVL geometry file; `airfoils` gives the text of the
+/// airfoil file an `AFILE` names (the name exactly as written in the file,
+/// quotes removed), or `None` when there is none. The crate reads no files:
+/// the caller resolves names (AVL resolves them relative to its working
+/// directory; a CLI would use the `.avl` file's folder).
+pub fn parse_avl_with(
+    text: &str,
+    airfoils: &dyn Fn(&str) -> Option<String>,
+) -> Result<AvlFile, AvlError> {
     let mut reader = Reader::new(text);
+    let mut warnings: Vec<Warning> = Vec::new();
 
     let title = reader
         .require(|| "the title line".to_string())?
@@ -193,7 +232,7 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
         .to_string();
 
     let mach_line = reader.require(|| "the Mach line".to_string())?;
-    let mach = numbers(mach_line, &[1], "1 number: Mach")?[0];
+    let mach = numbers(mach_line, 1, 1, "1 number: Mach")?[0];
     if !(0.0..1.0).contains(&mach) {
         return Err(invalid(
             mach_line,
@@ -202,7 +241,7 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
     }
 
     let sym_line = reader.require(|| "the iYsym iZsym Zsym line".to_string())?;
-    let sym = numbers(sym_line, &[3], "3 numbers: iYsym iZsym Zsym")?;
+    let sym = numbers(sym_line, 3, 3, "3 numbers: iYsym iZsym Zsym")?;
     let iysym = flag(sym[0], "iYsym", sym_line)?;
     let izsym = flag(sym[1], "iZsym", sym_line)?;
     if iysym < 0 {
@@ -224,7 +263,7 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
     }
 
     let ref_line = reader.require(|| "the Sref Cref Bref line".to_string())?;
-    let r = numbers(ref_line, &[3], "3 numbers: Sref Cref Bref")?;
+    let r = numbers(ref_line, 3, 3, "3 numbers: Sref Cref Bref")?;
     for (name, value) in [("Sref", r[0]), ("Cref", r[1]), ("Bref", r[2])] {
         if value <= 0.0 {
             return Err(invalid(
@@ -235,14 +274,14 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
     }
 
     let point_line = reader.require(|| "the Xref Yref Zref line".to_string())?;
-    let p = numbers(point_line, &[3], "3 numbers: Xref Yref Zref")?;
+    let p = numbers(point_line, 3, 3, "3 numbers: Xref Yref Zref")?;
 
     let mut cd_parasite = 0.0;
     if let Some(line) = reader.peek()
         && starts_with_number(line)
     {
         reader.next();
-        cd_parasite = numbers(line, &[1], "1 number: CDp")?[0];
+        cd_parasite = numbers(line, 1, 1, "1 number: CDp")?[0];
         if cd_parasite < 0.0 {
             return Err(invalid(
                 line,
@@ -257,51 +296,233 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
         ref_line: ref_line.number,
         point_line: point_line.number,
     };
+    if iysym > 0 {
+        warnings.push(Warning {
+            line: sym_line.number,
+            keyword: "iYsym".into(),
+            message: "iYsym = 1: every surface is mirrored about y = 0 and the mirror image is solved \
+                      as real geometry; in symmetric flight this is AVL's answer, but in sideslip, roll \
+                      or yaw, or with antisymmetric controls, AVL imposes symmetry and reports CY = Cl = \
+                      Cn = 0 where sailtrim gives the full configuration's"
+                .into(),
+        });
+    }
 
     let mut built: Vec<(Surface, SurfaceLines)> = Vec::new();
     let mut current: Option<SurfaceDraft> = None;
-    while let Some(line) = reader.next() {
+    // Inside a BODY (skipped, with a warning): its keywords are consumed.
+    let mut in_body = false;
+    // AVL numbers surfaces in order, a YDUPLICATE image counting as one
+    // more; a surface without COMPONENT is its own component, that number.
+    let mut avl_surface_count = 0usize;
+    let mut pending: Option<Line<'_>> = None;
+    loop {
+        let line = match pending.take() {
+            Some(l) => l,
+            None => match reader.next() {
+                Some(l) => l,
+                None => break,
+            },
+        };
         let word = line.text.split_whitespace().next().unwrap_or("");
         let key: String = if word.chars().count() >= 4 {
             word.chars().take(4).collect::<String>().to_uppercase()
         } else {
             String::new()
         };
+        if in_body {
+            match key.as_str() {
+                "BSEC" | "TRAN" | "SCAL" | "YDUP" | "BFIL" => {
+                    reader.data(line, word, "the body data")?;
+                    continue;
+                }
+                _ => in_body = false,
+            }
+        }
         match key.as_str() {
             "SURF" => {
                 if let Some(draft) = current.take() {
-                    built.push(draft.finish(&header)?);
+                    avl_surface_count += 1 + usize::from(draft.ydup.is_some());
+                    built.push(draft.finish(&header, &mut warnings)?);
                 }
-                current = Some(SurfaceDraft::read(line, &mut reader)?);
+                let mut draft = SurfaceDraft::read(line, &mut reader)?;
+                draft.avl_index = avl_surface_count + 1;
+                current = Some(draft);
+            }
+            "BODY" => {
+                if let Some(draft) = current.take() {
+                    avl_surface_count += 1 + usize::from(draft.ydup.is_some());
+                    built.push(draft.finish(&header, &mut warnings)?);
+                }
+                let name = reader.data(line, "BODY", "the body name")?;
+                let data = reader.data(line, "BODY", "Nbody Bspace")?;
+                numbers(data, 2, 2, "2 numbers: Nbody Bspace")?;
+                in_body = true;
+                warnings.push(Warning {
+                    line: line.number,
+                    keyword: "BODY".into(),
+                    message: format!(
+                        "body \"{}\" is not modelled: AVL's slender-body source/doublet line (its \
+                         own forces and its velocities on the surfaces) is left out, so CL, Cm and \
+                         the neutral point differ from AVL's by the fuselage's share (on sailtrim's \
+                         test aircraft 0.1-1 % in CL_alpha and a few hundredths of the chord in x_np)",
+                        name.text
+                    ),
+                });
             }
             "COMP" | "INDE" => {
-                in_surface(&mut current, line, "COMPONENT")?;
+                let draft = in_surface(&mut current, line, "COMPONENT")?;
                 let data = reader.data(line, "COMPONENT", "Lcomp")?;
-                let v = numbers(data, &[1], "1 number: Lcomp")?;
-                flag(v[0], "Lcomp", data)?;
+                let v = numbers(data, 1, 1, "1 number: Lcomp")?;
+                let c = flag(v[0], "Lcomp", data)?;
+                draft.component = Some(c);
+            }
+            "NOWA" => {
+                return Err(AvlError::UnsupportedKeyword {
+                    line: line.number,
+                    keyword: word.to_string(),
+                    reason: "a surface that sheds no wake (its strips without Kutta condition) \
+                             changes AVL's equations in a way sailtrim does not model; remove NOWAKE \
+                             or the surface"
+                        .into(),
+                });
+            }
+            "NOAL" => {
+                in_surface(&mut current, line, "NOALBE")?.options.sees_freestream = false;
+            }
+            "NOLO" => {
+                in_surface(&mut current, line, "NOLOAD")?.options.counts_loads = false;
+            }
+            "CDCL" => {
+                return Err(AvlError::UnsupportedKeyword {
+                    line: line.number,
+                    keyword: word.to_string(),
+                    reason: "section CD(CL) polars are not imported (they change CD and Cm); \
+                             remove the CDCL lines, or give the profile drag as the header CDp"
+                        .into(),
+                });
+            }
+            "CLAF" => {
+                let section = in_section(&mut current, line, "CLAF")?;
+                let data = reader.data(line, "CLAF", "CLaf")?;
+                let v = numbers(data, 1, 1, "1 number: CLaf")?[0];
+                if v > 0.0 && v < 2.0 {
+                    section.claf = v;
+                } else {
+                    // ainput.f: "dCL/da factor must be in the range 0..2 -- Setting factor to 1.0".
+                    section.claf = 1.0;
+                    warnings.push(Warning {
+                        line: data.number,
+                        keyword: "CLAF".into(),
+                        message: format!(
+                            "CLaf = {v} is outside 0 ... 2; 1.0 is used instead, as AVL does"
+                        ),
+                    });
+                }
+            }
+            "DESI" => {
+                in_section(&mut current, line, "DESIGN")?;
+                let data = reader.data(line, "DESIGN", "DName Wdes")?;
+                let name = data.text.split_whitespace().next().unwrap_or("");
+                warnings.push(Warning {
+                    line: line.number,
+                    keyword: "DESIGN".into(),
+                    message: format!(
+                        "design variable \"{name}\" is held at 0, AVL's default, so it changes \
+                         nothing; sailtrim cannot vary design variables"
+                    ),
+                });
+            }
+            "AFIL" => {
+                let section = in_section(&mut current, line, "AFILE")?;
+                let (x1, x2) = chord_range(line);
+                let data = reader.data(line, "AFILE", "an airfoil file name")?;
+                let file = file_name(data)?;
+                let text = airfoils(&file).ok_or_else(|| AvlError::MissingAirfoil {
+                    line: data.number,
+                    file: file.clone(),
+                })?;
+                let airfoil_error = |source| AvlError::Airfoil {
+                    line: data.number,
+                    keyword: "AFILE".into(),
+                    file: file.clone(),
+                    source,
+                };
+                let airfoil = Airfoil::parse(&text).map_err(airfoil_error)?;
+                section.camber = airfoil.camber(x1, x2).map_err(airfoil_error)?;
+                section.camber_line = Some(data.number);
+                if airfoil.format == AirfoilFormat::Lednicer {
+                    warnings.push(Warning {
+                        line: data.number,
+                        keyword: "AFILE".into(),
+                        message: format!(
+                            "\"{file}\" is in Lednicer's format (point counts, then each surface \
+                             from the leading edge); sailtrim reads it as the airfoil, AVL 3.52 reads \
+                             the count line as a point, so AVL's camber for this section differs"
+                        ),
+                    });
+                }
+                if airfoil.extra_elements {
+                    warnings.push(Warning {
+                        line: data.number,
+                        keyword: "AFILE".into(),
+                        message: format!(
+                            "\"{file}\" has more than one element; only the first is used (AVL \
+                             stops on such a file)"
+                        ),
+                    });
+                }
+            }
+            "AIRF" => {
+                let section = in_section(&mut current, line, "AIRFOIL")?;
+                let (x1, x2) = chord_range(line);
+                // AVL reads coordinate lines until one is not a number pair,
+                // which it then reads as the next keyword (ainput.f, GO TO 11).
+                let mut coordinates = String::new();
+                while let Some(next) = reader.peek() {
+                    let v = leading_numbers(next.text);
+                    if v.len() < 2 {
+                        break;
+                    }
+                    coordinates.push_str(next.text);
+                    coordinates.push('\n');
+                    reader.next();
+                }
+                let airfoil_error = |source| AvlError::Airfoil {
+                    line: line.number,
+                    keyword: "AIRFOIL".into(),
+                    file: "inline coordinates".into(),
+                    source,
+                };
+                let airfoil = Airfoil::parse(&coordinates).map_err(airfoil_error)?;
+                section.camber = airfoil.camber(x1, x2).map_err(airfoil_error)?;
+                section.camber_line = Some(line.number);
+                if let Some(next) = reader.next() {
+                    pending = Some(next);
+                }
             }
             "YDUP" => {
                 let draft = in_surface(&mut current, line, "YDUPLICATE")?;
                 let data = reader.data(line, "YDUPLICATE", "Ydupl")?;
-                let v = numbers(data, &[1], "1 number: Ydupl")?;
+                let v = numbers(data, 1, 1, "1 number: Ydupl")?;
                 draft.ydup = Some((v[0], data.number));
             }
             "SCAL" => {
                 let draft = in_surface(&mut current, line, "SCALE")?;
                 let data = reader.data(line, "SCALE", "Xscale Yscale Zscale")?;
-                let v = numbers(data, &[3], "3 numbers: Xscale Yscale Zscale")?;
+                let v = numbers(data, 3, 3, "3 numbers: Xscale Yscale Zscale")?;
                 draft.scale = Some((Vec3::new(v[0], v[1], v[2]), data.number));
             }
             "TRAN" => {
                 let draft = in_surface(&mut current, line, "TRANSLATE")?;
                 let data = reader.data(line, "TRANSLATE", "dX dY dZ")?;
-                let v = numbers(data, &[3], "3 numbers: dX dY dZ")?;
+                let v = numbers(data, 3, 3, "3 numbers: dX dY dZ")?;
                 draft.translate = Some(Vec3::new(v[0], v[1], v[2]));
             }
             "ANGL" => {
                 let draft = in_surface(&mut current, line, "ANGLE")?;
                 let data = reader.data(line, "ANGLE", "dAinc")?;
-                let v = numbers(data, &[1], "1 number: dAinc")?;
+                let v = numbers(data, 1, 1, "1 number: dAinc")?;
                 draft.angle_deg = v[0];
             }
             "SECT" => {
@@ -309,7 +530,8 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
                 let data = reader.data(line, "SECTION", "Xle Yle Zle Chord Ainc [Nspan Sspace]")?;
                 let v = numbers(
                     data,
-                    &[5, 7],
+                    5,
+                    7,
                     "5 or 7 numbers: Xle Yle Zle Chord Ainc [Nspan Sspace]",
                 )?;
                 draft.sections.push(SectionDraft {
@@ -321,12 +543,14 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
                     camber: Camber::FlatPlate,
                     camber_line: None,
                     controls: Vec::new(),
+                    claf: 1.0,
                 });
             }
             "NACA" => {
                 let section = in_section(&mut current, line, "NACA")?;
+                let (x1, x2) = chord_range(line);
                 let data = reader.data(line, "NACA", "a NACA designation")?;
-                section.camber = naca(data)?;
+                section.camber = naca(data, x1, x2)?;
                 section.camber_line = Some(data.number);
             }
             "CONT" => {
@@ -346,13 +570,17 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
                     AvlError::UnsupportedKeyword {
                         line: line.number,
                         keyword: word.to_string(),
+                        reason: "not an AVL keyword sailtrim knows (it imports SURFACE, \
+                                 COMPONENT/INDEX, YDUPLICATE, SCALE, TRANSLATE, ANGLE, SECTION, NACA, \
+                                 AIRFOIL, AFILE, CLAF, CONTROL, DESIGN, NOALBE, NOLOAD and BODY)"
+                            .into(),
                     }
                 });
             }
         }
     }
     if let Some(draft) = current.take() {
-        built.push(draft.finish(&header)?);
+        built.push(draft.finish(&header, &mut warnings)?);
     }
     if built.is_empty() {
         return Err(AvlError::UnexpectedEnd {
@@ -368,6 +596,7 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
             chord_m: r[1],
             span_m: r[2],
             point_m: Vec3::new(p[0], p[1], p[2]),
+            cd_parasite,
         },
     };
     let limits = GeometryLimits::default();
@@ -375,11 +604,13 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
         .validate(&limits)
         .map_err(|e| locate(e, &geometry, &limits, &header, &lines))?;
 
+    warnings.sort_by_key(|w| w.line);
     Ok(AvlFile {
         title,
         mach,
         geometry,
         cd_parasite,
+        warnings,
     })
 }
 
@@ -485,19 +716,51 @@ fn invalid(line: Line<'_>, reason: String) -> AvlError {
     }
 }
 
-/// All tokens of `line` as numbers, their count one of `counts`.
-fn numbers(line: Line<'_>, counts: &[usize], what: &str) -> Result<Vec<f64>, AvlError> {
-    let values = line
-        .text
-        .split(is_separator)
+/// The numbers at the start of `text`, up to the first token that is not one.
+fn leading_numbers(text: &str) -> Vec<f64> {
+    text.split(is_separator)
         .filter(|t| !t.is_empty())
-        .map(number)
-        .collect::<Option<Vec<f64>>>()
-        .ok_or_else(|| expected(line, what))?;
-    if counts.contains(&values.len()) {
-        Ok(values)
-    } else {
-        Err(expected(line, what))
+        .map_while(number)
+        .collect()
+}
+
+/// The leading numbers of `line`: at least `min`, of which at most `max` are
+/// used. Whatever follows them (more numbers, or free text such as the
+/// `| Mach` annotations of AVL's own samples) is ignored, as AVL's
+/// list-directed reads and `GETFLT` ignore it.
+fn numbers(line: Line<'_>, min: usize, max: usize, what: &str) -> Result<Vec<f64>, AvlError> {
+    let mut values = leading_numbers(line.text);
+    if values.len() < min {
+        return Err(expected(line, what));
+    }
+    // 5 or 7 (SECTION), 2 or 4 (SURFACE): a count between takes the smaller.
+    if max == min + 2 && values.len() == min + 1 {
+        values.truncate(min);
+    }
+    values.truncate(max);
+    Ok(values)
+}
+
+/// The optional `X1 X2` chord range after a NACA, AIRFOIL or AFILE keyword,
+/// clamped to 0 … 1 (ainput.f); the whole chord when absent.
+fn chord_range(line: Line<'_>) -> (f64, f64) {
+    let rest = line.text.split_once(char::is_whitespace).map_or("", |(_, r)| r);
+    match leading_numbers(rest).as_slice() {
+        [a, b, ..] => (a.max(0.0), b.min(1.0)),
+        _ => (0.0, 1.0),
+    }
+}
+
+/// An airfoil file name: between double quotes if there are any (AVL allows
+/// blanks in quoted names), else the whole line.
+fn file_name(line: Line<'_>) -> Result<String, AvlError> {
+    let t = line.text;
+    match t.find('"') {
+        None => Ok(t.trim().to_string()),
+        Some(i) => match t[i + 1..].find('"') {
+            Some(j) if j > 0 => Ok(t[i + 1..i + 1 + j].to_string()),
+            _ => Err(expected(line, "a file name (unbalanced quotes)")),
+        },
     }
 }
 
@@ -524,96 +787,108 @@ fn count(value: f64, name: &str, line: usize) -> Result<usize, AvlError> {
     Ok(whole as usize)
 }
 
+/// Which way a spacing parameter is used: AVL's chordwise distributions
+/// (`CSPACER`) are not sailtrim's sine spacings, its spanwise ones (`SPACER`) are.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Direction {
+    Chordwise,
+    Spanwise,
+}
+
 /// AVL spacing parameter → [`Spacing`]; see the module documentation.
-fn spacing(value: f64, name: &str, line: usize) -> Result<Spacing, AvlError> {
+fn spacing(value: f64, name: &str, line: usize, direction: Direction) -> Result<Spacing, AvlError> {
     let a = value.abs();
-    if a == 0.0 || a == 3.0 {
-        Ok(Spacing::Uniform)
-    } else if a == 1.0 {
-        Ok(Spacing::Cosine)
-    } else if value == 2.0 {
-        Ok(Spacing::NegativeSine)
-    } else if value == -2.0 {
-        Ok(Spacing::Sine)
-    } else {
-        let what = if a > 3.0 {
-            "is outside AVL's range -3.0 ... +3.0"
-        } else {
-            "is a blend of AVL's spacing distributions, which sailtrim cannot represent"
-        };
-        Err(AvlError::Invalid {
+    if a > 3.0 {
+        return Err(AvlError::Invalid {
             line,
             reason: format!(
-                "{name} = {value} {what}; accepted values are 0, 3 or -3 (equal), 1 or -1 (cosine), \
-                 2 (sine, bunched at the start) and -2 (-sine, bunched at the end)"
+                "{name} = {value} is outside AVL's range -3.0 ... +3.0 (0 or 3 equal, 1 cosine, \
+                 2 sine, -2 -sine, blends in between)"
             ),
-        })
+        });
     }
+    Ok(if a == 0.0 || a == 3.0 {
+        Spacing::Uniform
+    } else if a == 1.0 {
+        Spacing::Cosine
+    } else if direction == Direction::Spanwise && value == 2.0 {
+        Spacing::NegativeSine
+    } else if direction == Direction::Spanwise && value == -2.0 {
+        Spacing::Sine
+    } else {
+        Spacing::Avl(value)
+    })
 }
 
 // ---------------------------------------------------------------------------
 // Keyword data
 
-fn naca(line: Line<'_>) -> Result<Camber, AvlError> {
-    const WHAT: &str = "a NACA 4-digit designation such as 4412, optionally followed by X1 X2";
-    let mut tokens = line.text.split(is_separator).filter(|t| !t.is_empty());
-    let digits = tokens.next().unwrap_or("");
+/// `NACA` data: the designation as AVL reads it (`READ(LINE,*) IDES`, an
+/// integer: "12" is 0012) and the mean line AVL tabulates from it (ainput.f:
+/// the analytic slope at 50 equally spaced points of the x/c range, the range
+/// then stretched over the chord), read by Akima's spline as every AVL
+/// camber line is.
+fn naca(line: Line<'_>, x1: f64, x2: f64) -> Result<Camber, AvlError> {
+    const WHAT: &str = "a NACA 4-digit designation such as 4412";
+    let digits = line.text.split(is_separator).find(|t| !t.is_empty()).unwrap_or("");
     if digits.is_empty() || !digits.chars().all(|c| c.is_ascii_digit()) {
         return Err(expected(line, WHAT));
     }
     if digits.len() > 4 {
         return Err(invalid(
             line,
-            format!("NACA {digits}: only 4-digit camber lines are supported"),
+            format!("NACA {digits}: only 4-digit camber lines are supported (as in AVL)"),
         ));
     }
-    let range = tokens
-        .map(number)
-        .collect::<Option<Vec<f64>>>()
-        .ok_or_else(|| expected(line, WHAT))?;
-    match range.as_slice() {
-        [] => {}
-        [x1, x2] if *x1 == 0.0 && *x2 == 1.0 => {}
-        [x1, x2] => {
-            return Err(invalid(
-                line,
-                format!("NACA x/c range {x1}..{x2}: only the whole camber line (0 1) is supported"),
-            ));
-        }
-        _ => return Err(expected(line, WHAT)),
+    let ides: u32 = digits.parse().map_err(|_| expected(line, WHAT))?;
+    let m = f64::from(ides / 1000) / 100.0;
+    let p = f64::from((ides % 1000) / 100) / 10.0;
+    if m == 0.0 {
+        return Ok(Camber::FlatPlate);
     }
-    // AVL reads the designation as an integer: "12" is NACA 0012.
-    Camber::naca(&format!("{digits:0>4}")).map_err(|reason| invalid(line, reason))
+    const N: usize = 50;
+    let mut x = Vec::with_capacity(N);
+    let mut slope = Vec::with_capacity(N);
+    for i in 0..N {
+        let xf = x1 + (x2 - x1) * i as f64 / (N - 1) as f64;
+        let s = if xf < p {
+            m * 2.0 * (p - xf) / (p * p)
+        } else if xf > p {
+            m * 2.0 * (p - xf) / ((1.0 - p) * (1.0 - p))
+        } else {
+            0.0
+        };
+        x.push(xf);
+        slope.push(s);
+    }
+    let (a, d) = (x[0], x[N - 1] - x[0]);
+    let d = if d == 0.0 { 1.0 } else { d };
+    for v in &mut x {
+        *v = (*v - a) / d;
+    }
+    Ok(Camber::Table(Arc::new(SlopeTable { x, slope })))
 }
 
+/// `CONTROL` data: a name and up to 6 numbers, defaults as in ainput.f
+/// (gain 1, Xhinge 0, hinge vector 0 0 0, SgnDup 1).
 fn control(line: Line<'_>) -> Result<SectionControl, AvlError> {
-    const WHAT: &str = "a control name and 6 numbers: name gain Xhinge XYZhvec SgnDup";
-    let mut tokens = line.text.split(is_separator).filter(|t| !t.is_empty());
-    let name = tokens.next().unwrap_or("").to_string();
-    let v = tokens
-        .map(number)
-        .collect::<Option<Vec<f64>>>()
-        .ok_or_else(|| expected(line, WHAT))?;
-    if v.len() != 6 {
-        return Err(expected(line, WHAT));
-    }
-    let (gain, xhinge, axis, sgn_dup) = (v[0], v[1], Vec3::new(v[2], v[3], v[4]), v[5]);
-    if xhinge < 0.0 {
-        return Err(invalid(
-            line,
-            format!(
-                "Xhinge = {xhinge} declares a leading-edge control (extent 0..{} of the chord), \
-                 which sailtrim does not support; a trailing-edge control needs 0 <= Xhinge < 1",
-                -xhinge
-            ),
-        ));
-    }
+    let (name, rest) = line
+        .text
+        .split_once(|c: char| c.is_whitespace())
+        .unwrap_or((line.text, ""));
+    let v = leading_numbers(rest);
+    let get = |i: usize, default: f64| v.get(i).copied().unwrap_or(default);
+    let axis = if v.len() >= 5 {
+        Vec3::new(v[2], v[3], v[4])
+    } else {
+        Vec3::zeros()
+    };
     Ok(SectionControl {
-        name,
-        hinge_chord_fraction: xhinge,
-        gain,
+        name: name.to_string(),
+        hinge_chord_fraction: get(1, 0.0),
+        gain: get(0, 1.0),
         hinge_axis: (axis != Vec3::zeros()).then_some(axis),
-        duplicate_sign: sgn_dup,
+        duplicate_sign: get(5, 1.0),
     })
 }
 
@@ -637,6 +912,8 @@ struct SectionDraft {
     camber: Camber,
     camber_line: Option<usize>,
     controls: Vec<(SectionControl, usize)>,
+    /// CLAF, already checked (1.0 when absent or out of range).
+    claf: f64,
 }
 
 struct SurfaceDraft {
@@ -647,6 +924,10 @@ struct SurfaceDraft {
     chordwise_spacing: Spacing,
     /// Surface-wide `Nspan Sspace`, if given and `Nspan` is not 0.
     spanwise: Option<(usize, Spacing)>,
+    /// AVL's surface number (1-based, images counted).
+    avl_index: usize,
+    component: Option<i64>,
+    options: SurfaceOptions,
     ydup: Option<(f64, usize)>,
     scale: Option<(Vec3, usize)>,
     translate: Option<Vec3>,
@@ -711,15 +992,16 @@ impl SurfaceDraft {
         let data = reader.data(line, "SURFACE", "Nchord Cspace [Nspan Sspace]")?;
         let v = numbers(
             data,
-            &[2, 4],
+            2,
+            4,
             "2 or 4 numbers: Nchord Cspace [Nspan Sspace]",
         )?;
         let chordwise_panels = count(v[0], "Nchord", data.number)?;
-        let chordwise_spacing = spacing(v[1], "Cspace", data.number)?;
+        let chordwise_spacing = spacing(v[1], "Cspace", data.number, Direction::Chordwise)?;
         let spanwise = if v.len() == 4 {
             match count(v[2], "Nspan", data.number)? {
                 0 => None,
-                n => Some((n, spacing(v[3], "Sspace", data.number)?)),
+                n => Some((n, spacing(v[3], "Sspace", data.number, Direction::Spanwise)?)),
             }
         } else {
             None
@@ -731,6 +1013,9 @@ impl SurfaceDraft {
             chordwise_panels,
             chordwise_spacing,
             spanwise,
+            avl_index: 0,
+            component: None,
+            options: SurfaceOptions::default(),
             ydup: None,
             scale: None,
             translate: None,
@@ -739,17 +1024,38 @@ impl SurfaceDraft {
         })
     }
 
-    fn finish(self, header: &Header) -> Result<(Surface, SurfaceLines), AvlError> {
+    fn finish(
+        self,
+        header: &Header,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<(Surface, SurfaceLines), AvlError> {
         let (scale, scale_line) = self
             .scale
             .map_or((Vec3::new(1.0, 1.0, 1.0), None), |(v, l)| (v, Some(l)));
         let translate = self.translate.unwrap_or(Vec3::zeros());
         let scaled = |v: Vec3| Vec3::new(v.x * scale.x, v.y * scale.y, v.z * scale.z);
 
-        let (spanwise_panels, spanwise_spacing, spanwise_line) = match self.spanwise {
-            Some((n, s)) => (n, s, self.data_line),
+        let (spanwise_panels, spanwise_spacing, spanwise_line, layout) = match self.spanwise {
+            Some((n, s)) => (n, s, self.data_line, SpanwiseLayout::WholeSurface),
             None => self.per_section_spanwise()?,
         };
+        if scale.x != 1.0
+            && self
+                .sections
+                .iter()
+                .any(|s| s.controls.iter().any(|(c, _)| c.hinge_axis.is_none()))
+        {
+            warnings.push(Warning {
+                line: scale_line.unwrap_or(self.keyword_line),
+                keyword: "SCALE".into(),
+                message: format!(
+                    "surface \"{}\": with Xscale = {} AVL scales the chordwise part of a default \
+                     hinge axis (XYZhvec 0 0 0) twice; sailtrim runs the axis along the scaled hinge \
+                     line, so control derivatives may differ slightly where the hinge is swept",
+                    self.name, scale.x
+                ),
+            });
+        }
 
         let mirror_line = match self.ydup {
             Some((_, line)) if header.mirror_about_y0 => {
@@ -771,6 +1077,9 @@ impl SurfaceDraft {
         let mut sections = Vec::with_capacity(self.sections.len());
         let mut section_lines = Vec::with_capacity(self.sections.len());
         for s in self.sections {
+            let options = SectionOptions {
+                lift_slope_factor: s.claf,
+            };
             let chord_m = s.chord * scale.x;
             let chord_line = match scale_line {
                 Some(l) if s.chord > 0.0 && chord_m <= 0.0 => l,
@@ -795,6 +1104,7 @@ impl SurfaceDraft {
                         ..c
                     })
                     .collect(),
+                options,
             });
         }
 
@@ -835,48 +1145,55 @@ impl SurfaceDraft {
             spanwise_spacing,
             mirror_y_m,
             profile_polar: None,
+            options: SurfaceOptions {
+                spanwise_layout: layout,
+                component: Some(match self.component {
+                    // Negative or huge indices cannot collide with the
+                    // surface numbers AVL gives by default.
+                    Some(c) => usize::try_from(c).unwrap_or(usize::MAX / 2),
+                    None => self.avl_index,
+                }),
+                ..self.options
+            },
         };
         Ok((surface, lines))
     }
 
-    /// `Nspan` summed over the sections' segments, and the first section's `Sspace`.
-    fn per_section_spanwise(&self) -> Result<(usize, Spacing, usize), AvlError> {
-        // AVL ignores the last section's Nspan Sspace: each count is the
-        // number of strips from its section to the next.
+    /// AVL's per-section layout: each section but the last gives the strips
+    /// to the next one (a section without `Nspan Sspace` gives none: AVL
+    /// leaves a gap there); the last section's values are ignored, as in AVL.
+    fn per_section_spanwise(&self) -> Result<(usize, Spacing, usize, SpanwiseLayout), AvlError> {
         let Some((_last, starts)) = self.sections.split_last() else {
             // No section: validation reports the surface.
-            return Ok((0, Spacing::default(), self.data_line));
+            return Ok((0, Spacing::default(), self.data_line, SpanwiseLayout::PerSegment(vec![])));
         };
+        let mut list = Vec::with_capacity(starts.len());
         let mut total = 0usize;
-        let mut first_spacing = None;
         for s in starts {
-            let Some((n, sspace)) = s.nspan else {
-                return Err(AvlError::Invalid {
-                    line: s.data_line,
-                    reason: format!(
-                        "the SURFACE line (line {}) gives no Nspan Sspace, so every SECTION but the last \
-                         needs them: Xle Yle Zle Chord Ainc Nspan Sspace",
-                        self.data_line
-                    ),
-                });
+            let (strips, sp) = match s.nspan {
+                None => (0, Spacing::Uniform),
+                Some((n, sspace)) => (
+                    count(n, "Nspan", s.data_line)?,
+                    spacing(sspace, "Sspace", s.data_line, Direction::Spanwise)?,
+                ),
             };
-            let n = count(n, "Nspan", s.data_line)?;
-            if n == 0 {
-                return Err(AvlError::Invalid {
-                    line: s.data_line,
-                    reason:
-                        "Nspan = 0 leaves the segment to the next section without strips (a gap), \
-                             which sailtrim cannot represent"
-                            .to_string(),
-                });
-            }
-            if first_spacing.is_none() {
-                first_spacing = Some(spacing(sspace, "Sspace", s.data_line)?);
-            }
-            total = total.saturating_add(n);
+            total = total.saturating_add(strips);
+            list.push(SegmentStrips { strips, spacing: sp });
         }
         let line = starts.first().map_or(self.data_line, |s| s.data_line);
-        Ok((total, first_spacing.unwrap_or_default(), line))
+        if total == 0 && !starts.is_empty() {
+            return Err(AvlError::Invalid {
+                line,
+                reason: format!(
+                    "the SURFACE line (line {}) gives no Nspan Sspace and no SECTION does either, so \
+                     the surface has no spanwise strips: give Nspan Sspace on the SURFACE line or on \
+                     the sections (Xle Yle Zle Chord Ainc Nspan Sspace)",
+                    self.data_line
+                ),
+            });
+        }
+        let first = list.first().map_or(Spacing::default(), |s| s.spacing);
+        Ok((total, first, line, SpanwiseLayout::PerSegment(list)))
     }
 }
 

@@ -16,6 +16,7 @@
 //! axis, which by default runs along the hinge line in section order — for a
 //! surface defined towards +y that is trailing edge down (towards −z).
 
+pub mod airfoil;
 pub mod avl;
 mod camber;
 pub mod mesh;
@@ -26,7 +27,7 @@ pub use camber::Camber;
 use crate::vector::Vec3;
 
 /// How panel edges are distributed over an interval.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Spacing {
     /// Equal intervals.
     Uniform,
@@ -37,6 +38,13 @@ pub enum Spacing {
     Sine,
     /// Bunched at the start of the interval only: `1 − cos(πt/2)`.
     NegativeSine,
+    /// AVL's spacing parameter (−3 … 3), blends included, exactly as AVL's
+    /// `SPACER` (spanwise) and `CSPACER` (chordwise) in `sgutil.f` lay it:
+    /// 0 and ±3 equal, ±1 cosine, +2 sine bunched at the start, −2 bunched at
+    /// the end, and intermediate values the linear blend of their two
+    /// neighbours. Chordwise, AVL's sine distributions are offset by a
+    /// quarter panel, which [`Spacing::Sine`] and [`Spacing::NegativeSine`] are not.
+    Avl(f64),
 }
 
 impl Spacing {
@@ -60,6 +68,107 @@ impl Spacing {
             Spacing::Cosine => 0.5 * (1.0 - (PI * t).cos()),
             Spacing::Sine => (FRAC_PI_2 * t).sin(),
             Spacing::NegativeSine => 1.0 - (FRAC_PI_2 * t).cos(),
+            Spacing::Avl(p) => {
+                // AVL sgutil.f SPACER: blend weights of equal, cosine and sine.
+                let [equal, cosine, sine] = avl_blend(p);
+                let sine_part = if p >= 0.0 {
+                    1.0 - (FRAC_PI_2 * t).cos()
+                } else {
+                    (FRAC_PI_2 * t).sin()
+                };
+                equal * t + cosine * 0.5 * (1.0 - (PI * t).cos()) + sine * sine_part
+            }
+        }
+    }
+
+    /// The same distribution run from the other end (for mirror images,
+    /// whose sections are in reverse order).
+    pub fn reversed(self) -> Spacing {
+        match self {
+            Spacing::Sine => Spacing::NegativeSine,
+            Spacing::NegativeSine => Spacing::Sine,
+            Spacing::Avl(p) => Spacing::Avl(-p),
+            s => s,
+        }
+    }
+}
+
+/// AVL's blend weights (equal, cosine, sine) of a spacing parameter, as in
+/// `SPACER` and `CSPACER` (sgutil.f).
+pub(crate) fn avl_blend(p: f64) -> [f64; 3] {
+    let a = p.abs();
+    if a < 1.0 {
+        [1.0 - a, a, 0.0]
+    } else if a < 2.0 {
+        [0.0, 2.0 - a, a - 1.0]
+    } else {
+        [a - 2.0, 0.0, 3.0 - a]
+    }
+}
+
+/// How the strips of a surface are laid along its span.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum SpanwiseLayout {
+    /// `spanwise_panels` shared among the segments in proportion to their
+    /// span, `spanwise_spacing` applied to each segment (sailtrim's own).
+    #[default]
+    SharedBySpan,
+    /// `spanwise_panels` laid once across the whole surface with
+    /// `spanwise_spacing`, the nodes nearest each interior section moved onto
+    /// it (AVL's surface-wide `Nspan Sspace`, amake.f `MAKESURF`).
+    WholeSurface,
+    /// One entry per segment (section k to k + 1): its own strip count and
+    /// spacing (AVL's per-section `Nspan Sspace`). A count of 0 leaves a gap.
+    PerSegment(Vec<SegmentStrips>),
+}
+
+/// Strips of one segment (AVL's per-section `Nspan Sspace`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentStrips {
+    pub strips: usize,
+    pub spacing: Spacing,
+}
+
+/// Settings of a surface beyond its shape; [`Default`] is an ordinary
+/// lifting surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurfaceOptions {
+    pub spanwise_layout: SpanwiseLayout,
+    /// Surfaces with the same component see each other without a vortex
+    /// core, as a surface sees itself (AVL's `COMPONENT`); `None` is a
+    /// component of its own (with its mirror image).
+    pub component: Option<usize>,
+    /// `false`: the freestream (α, β) does not enter this surface's flow
+    /// tangency, the body rates still do (AVL's `NOALBE`).
+    pub sees_freestream: bool,
+    /// `false`: the surface's forces, moments and Trefftz-plane circulation
+    /// are left out of the totals (AVL's `NOLOAD`).
+    pub counts_loads: bool,
+}
+
+impl Default for SurfaceOptions {
+    fn default() -> Self {
+        SurfaceOptions {
+            spanwise_layout: SpanwiseLayout::default(),
+            component: None,
+            sees_freestream: true,
+            counts_loads: true,
+        }
+    }
+}
+
+/// Settings of a section beyond its shape; [`Default`] changes nothing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionOptions {
+    /// Section lift-slope factor (AVL's `CLAF`, 0 < f < 2): it moves the
+    /// chordwise control points, AVL's way of scaling dcl/dα.
+    pub lift_slope_factor: f64,
+}
+
+impl Default for SectionOptions {
+    fn default() -> Self {
+        SectionOptions {
+            lift_slope_factor: 1.0,
         }
     }
 }
@@ -77,7 +186,9 @@ pub struct ProfilePolar {
 pub struct SectionControl {
     /// Control name; the same name on several surfaces moves them together.
     pub name: String,
-    /// Hinge position as a fraction of the local chord from the leading edge (0–1).
+    /// Hinge position as a fraction of the local chord from the leading edge
+    /// (0 ≤ h < 1: a trailing-edge control, aft of the hinge). A negative
+    /// value is AVL's leading-edge control over `0 … −h` of the chord.
     pub hinge_chord_fraction: f64,
     /// Deflection of this surface per unit control deflection.
     pub gain: f64,
@@ -100,6 +211,7 @@ pub struct Section {
     pub camber: Camber,
     /// Controls whose span starts, continues or ends here.
     pub controls: Vec<SectionControl>,
+    pub options: SectionOptions,
 }
 
 /// A lifting surface: sections in spanwise order and how to panel it.
@@ -116,6 +228,7 @@ pub struct Surface {
     pub mirror_y_m: Option<f64>,
     /// Profile drag polar; `None` is an inviscid surface.
     pub profile_polar: Option<ProfilePolar>,
+    pub options: SurfaceOptions,
 }
 
 /// Reference quantities for coefficients.
@@ -126,6 +239,9 @@ pub struct Reference {
     pub span_m: f64,
     /// Default moment reference point, geometry axes.
     pub point_m: Vec3,
+    /// Parasite drag coefficient (based on `area_m2`) added along the
+    /// freestream, with no moment (AVL's header `CDp`, aero.f `AERO`); 0 for none.
+    pub cd_parasite: f64,
 }
 
 /// A set of lifting surfaces with reference quantities.
@@ -206,6 +322,14 @@ pub enum GeometryError {
     SectionsOutOfOrder { at: Location, section: usize },
     #[error("{at}: {reason}")]
     Invalid { at: Location, reason: String },
+    /// Two surfaces occupy the same place (a copy, or one lying on the
+    /// other): the lattice would count the lift twice.
+    #[error("{at} overlaps {other}: {reason}")]
+    Overlap {
+        at: Location,
+        other: Location,
+        reason: String,
+    },
 }
 
 impl GeometryError {
@@ -218,7 +342,8 @@ impl GeometryError {
             | GeometryError::TooFew { at, .. }
             | GeometryError::TooManyPanels { at, .. }
             | GeometryError::SectionsOutOfOrder { at, .. }
-            | GeometryError::Invalid { at, .. } => at,
+            | GeometryError::Invalid { at, .. }
+            | GeometryError::Overlap { at, .. } => at,
         }
     }
 }
@@ -246,6 +371,22 @@ fn vec_finite(v: Vec3, at: impl Fn() -> Location) -> Result<Vec3, GeometryError>
     } else {
         Err(GeometryError::NotFinite { at: at() })
     }
+}
+
+/// An AVL spacing parameter must be finite and within −3 … 3 (AVL's range).
+fn validate_spacing(s: Spacing, at: impl Fn() -> Location) -> Result<(), GeometryError> {
+    if let Spacing::Avl(p) = s {
+        finite(p, &at)?;
+        if p.abs() > 3.0 {
+            return Err(GeometryError::OutOfRange {
+                at: at(),
+                value: p,
+                min: -3.0,
+                max: 3.0,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Spanwise direction of a segment, projected on the y–z plane.
@@ -298,6 +439,15 @@ impl Geometry {
         positive(self.reference.chord_m, reference_at("reference.chord_m"))?;
         positive(self.reference.span_m, reference_at("reference.span_m"))?;
         vec_finite(self.reference.point_m, reference_at("reference.point_m"))?;
+        let cdp = finite(self.reference.cd_parasite, reference_at("reference.cd_parasite"))?;
+        if cdp < 0.0 {
+            return Err(GeometryError::OutOfRange {
+                at: reference_at("reference.cd_parasite")(),
+                value: cdp,
+                min: 0.0,
+                max: f64::INFINITY,
+            });
+        }
         if self.surfaces.is_empty() {
             return Err(GeometryError::TooFew {
                 at: reference_at("surfaces")(),
@@ -348,13 +498,43 @@ impl Surface {
                 });
             }
         }
-        if self.spanwise_panels < self.sections.len() - 1 {
-            return Err(GeometryError::TooFew {
-                at: at("spanwise_panels")(),
-                value: self.spanwise_panels,
-                min: self.sections.len() - 1,
-            });
+        let segments = self.sections.len() - 1;
+        match &self.options.spanwise_layout {
+            SpanwiseLayout::PerSegment(list) => {
+                if list.len() != segments {
+                    return Err(GeometryError::Invalid {
+                        at: at("options.spanwise_layout")(),
+                        reason: format!(
+                            "{} per-segment strip counts for {segments} segments",
+                            list.len()
+                        ),
+                    });
+                }
+                let total: usize = list.iter().map(|s| s.strips).sum();
+                if total != self.spanwise_panels {
+                    return Err(GeometryError::Invalid {
+                        at: at("spanwise_panels")(),
+                        reason: format!(
+                            "{} strips, but the per-segment counts add up to {total}",
+                            self.spanwise_panels
+                        ),
+                    });
+                }
+                for s in list {
+                    validate_spacing(s.spacing, at("options.spanwise_layout"))?;
+                }
+            }
+            _ if self.spanwise_panels < segments => {
+                return Err(GeometryError::TooFew {
+                    at: at("spanwise_panels")(),
+                    value: self.spanwise_panels,
+                    min: segments,
+                });
+            }
+            _ => {}
         }
+        validate_spacing(self.chordwise_spacing, at("chordwise_spacing"))?;
+        validate_spacing(self.spanwise_spacing, at("spanwise_spacing"))?;
         if let Some(y) = self.mirror_y_m {
             finite(y, at("mirror_y_m"))?;
         }
@@ -411,6 +591,18 @@ impl Section {
         vec_finite(self.leading_edge_m, at("leading_edge_m"))?;
         positive(self.chord_m, at("chord_m"))?;
         finite(self.twist_rad, at("twist_deg"))?;
+        let f = finite(
+            self.options.lift_slope_factor,
+            at("options.lift_slope_factor"),
+        )?;
+        if !(f > 0.0 && f < 2.0) {
+            return Err(GeometryError::OutOfRange {
+                at: at("options.lift_slope_factor")(),
+                value: f,
+                min: 0.0,
+                max: 2.0,
+            });
+        }
         self.camber
             .validate()
             .map_err(|reason| GeometryError::Invalid {
@@ -433,11 +625,11 @@ impl Section {
                 });
             }
             let h = finite(control.hinge_chord_fraction, at("hinge_chord_fraction"))?;
-            if !(0.0..1.0).contains(&h) {
+            if !(-1.0..1.0).contains(&h) {
                 return Err(GeometryError::OutOfRange {
                     at: at("hinge_chord_fraction")(),
                     value: h,
-                    min: 0.0,
+                    min: -1.0,
                     max: 1.0,
                 });
             }

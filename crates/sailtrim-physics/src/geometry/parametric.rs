@@ -134,13 +134,14 @@ impl ParametricSail {
                 twist_rad: twist,
                 camber,
                 controls: Vec::new(),
+                options: Default::default(),
             }
         };
         let mut surfaces = vec![Surface {
             name: "wing".into(),
             sections: vec![
-                section(0.0, 0.0, w.camber),
-                section(w.span_m, w.tip_twist_rad, w.camber),
+                section(0.0, 0.0, w.camber.clone()),
+                section(w.span_m, w.tip_twist_rad, w.camber.clone()),
             ],
             chordwise_panels: w.chordwise_panels,
             chordwise_spacing: Spacing::Cosine,
@@ -148,6 +149,7 @@ impl ParametricSail {
             spanwise_spacing: Spacing::Cosine,
             mirror_y_m: None,
             profile_polar: w.profile_polar,
+            options: Default::default(),
         }];
         if let Some(t) = &self.tail {
             check_positive(t.span_m, "tail.span_m")?;
@@ -176,8 +178,9 @@ impl ParametricSail {
                 leading_edge_m: Vec3::new(t.arm_m, y, t.normal_offset_m),
                 chord_m: t.chord_m,
                 twist_rad: 0.0,
-                camber: t.camber,
+                camber: t.camber.clone(),
                 controls: vec![elevator.clone()],
+                options: Default::default(),
             };
             surfaces.push(Surface {
                 name: "tail".into(),
@@ -191,6 +194,7 @@ impl ParametricSail {
                 spanwise_spacing: Spacing::Cosine,
                 mirror_y_m: None,
                 profile_polar: t.profile_polar,
+                options: Default::default(),
             });
         }
         Ok(Geometry {
@@ -200,6 +204,7 @@ impl ParametricSail {
                 chord_m: w.mean_aerodynamic_chord_m(),
                 span_m: w.span_m,
                 point_m: Vec3::new(0.25 * w.root_chord_m, 0.0, 0.0),
+                cd_parasite: 0.0,
             },
         })
     }

@@ -23,7 +23,8 @@ pub struct Coefficients {
     pub cdi: f64,
     /// Induced drag from the near-field (Kutta–Joukowski) forces, for comparison.
     pub cdi_near_field: f64,
-    /// Profile drag from the surfaces' polars.
+    /// Profile drag: the surfaces' polars plus the reference's parasite
+    /// `cd_parasite` (AVL's CDv).
     pub cd_profile: f64,
     /// Side force along +y.
     pub cy: f64,
@@ -215,6 +216,9 @@ impl VlmSystem {
         // the efficiency compares far-field lift with far-field drag.
         let (mut lift_ff, mut side_ff) = (0.0, 0.0);
         for (s, strip) in self.lattice.strips.iter().enumerate() {
+            if !strip.counts_loads {
+                continue;
+            }
             let g = field.strip_gamma[s] / (Q * r.area_m2);
             lift_ff += g * (strip.trefftz_b[0] - strip.trefftz_a[0]);
             side_ff -= g * (strip.trefftz_b[1] - strip.trefftz_a[1]);
@@ -323,12 +327,23 @@ impl VlmSystem {
         d / Q
     }
 
+    /// The header parasite drag (AVL's CDp) per unit V and ρ: along the
+    /// freestream, with no moment (aero.f AERO adds it to the totals only).
+    fn parasite_drag(&self) -> f64 {
+        let r = &self.lattice.reference;
+        Q * r.area_m2 * r.cd_parasite
+    }
+
     fn loads(&self, inputs: &Inputs, field: &Field) -> (Sensitivity, Vec<StripLoad>) {
         let lattice = &self.lattice;
         let center = self.rotation_center;
         let mut force = Vec3::zeros();
         let mut moment = Vec3::zeros();
         for i in 0..lattice.panel_count() {
+            // AVL's NOLOAD: the surface is solved but left out of the totals.
+            if !lattice.strips[lattice.panels[i].strip].counts_loads {
+                continue;
+            }
             let f = field.velocity[i].cross(&self.bound_vectors[i]) * field.gamma[i];
             force += f;
             moment += (self.midpoints[i] - center).cross(&f);
@@ -340,7 +355,11 @@ impl VlmSystem {
             let g = field.strip_gamma[s];
             let cl = 2.0 * g / strip.chord_m;
             let cd = strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl);
-            let d = Q * strip.area_m2 * cd;
+            let d = if strip.counts_loads {
+                Q * strip.area_m2 * cd
+            } else {
+                0.0
+            };
             let f = inputs.freestream * d;
             force += f;
             moment += (strip.quarter_chord_m() - center).cross(&f);
@@ -358,12 +377,14 @@ impl VlmSystem {
         }
         let induced_drag = self.trefftz_drag_per_q(&field.strip_gamma, &field.strip_gamma) * Q;
         let applied = force;
-        let total = force + inputs.freestream * (induced_drag - near_field_drag);
+        let total = force
+            + inputs.freestream * (induced_drag - near_field_drag)
+            + inputs.freestream * self.parasite_drag();
         let loads = self.sensitivity(
             total,
             applied,
             moment,
-            [induced_drag, near_field_drag, profile_drag],
+            [induced_drag, near_field_drag, profile_drag + self.parasite_drag()],
             inputs,
             None,
         );
@@ -484,6 +505,9 @@ impl VlmSystem {
         let mut dforce = Vec3::zeros();
         let mut dmoment = Vec3::zeros();
         for i in 0..lattice.panel_count() {
+            if !lattice.strips[lattice.panels[i].strip].counts_loads {
+                continue;
+            }
             let l = self.bound_vectors[i];
             let f = field.velocity[i].cross(&l) * field.gamma[i];
             let df =
@@ -497,7 +521,7 @@ impl VlmSystem {
         let mut profile = Vec3::zeros();
         let mut d_profile_drag = 0.0;
         for (s, strip) in lattice.strips.iter().enumerate() {
-            let Some(polar) = strip.profile_polar else {
+            let Some(polar) = strip.profile_polar.filter(|_| strip.counts_loads) else {
                 continue;
             };
             let cl = 2.0 * field.strip_gamma[s] / strip.chord_m;
@@ -517,10 +541,12 @@ impl VlmSystem {
         let applied = force + profile;
         let d_applied = dforce;
         // total = applied + V̂ (D_T − D_nf)
-        let total = applied + inputs.freestream * (induced - near_field_drag);
+        let parasite = self.parasite_drag();
+        let total =
+            applied + inputs.freestream * (induced - near_field_drag) + inputs.freestream * parasite;
         let d_total = d_applied
             + inputs.freestream * (d_induced - d_near_field_drag)
-            + dv * (induced - near_field_drag);
+            + dv * (induced - near_field_drag + parasite);
         self.sensitivity(
             d_total,
             d_applied,

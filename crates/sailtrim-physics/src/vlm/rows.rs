@@ -31,8 +31,11 @@ pub(crate) struct Horseshoes {
     cross_eps: Vec<f64>,
     /// Core radius⁴ used when the point belongs to another surface.
     core4: Vec<f64>,
-    /// Panel ranges of the lattice's components (geometry surfaces).
+    /// Runs of consecutive panels of one component (a geometry surface and
+    /// its mirror image, or the surfaces of one AVL `COMPONENT`).
     pub(crate) components: Vec<std::ops::Range<usize>>,
+    /// The component ([`LatticeSurface::component`](crate::geometry::mesh::LatticeSurface::component)) of each run.
+    pub(crate) component_ids: Vec<usize>,
     inv_beta: f64,
 }
 
@@ -68,6 +71,7 @@ impl Horseshoes {
             cross_eps: Vec::with_capacity(n),
             core4: Vec::with_capacity(n),
             components: Vec::new(),
+            component_ids: Vec::new(),
             inv_beta,
         };
         for p in &lattice.panels {
@@ -85,19 +89,20 @@ impl Horseshoes {
             h.core4.push((core_per_width * width).powi(4));
         }
         let component = |panel: usize| {
-            lattice.surfaces[lattice.strips[lattice.panels[panel].strip].surface].source
+            lattice.surfaces[lattice.strips[lattice.panels[panel].strip].surface].component
         };
         let mut start = 0;
         for j in 1..=n {
             if j == n || component(j) != component(start) {
                 h.components.push(start..j);
+                h.component_ids.push(component(start));
                 start = j;
             }
         }
         h
     }
 
-    /// Velocities at `p` from every horseshoe; `own` is the component the
+    /// Velocities at `p` from every horseshoe; `own` is the component id the
     /// point belongs to (no core there, AVL's cores elsewhere).
     pub(crate) fn row(&self, p: Vec3, own: usize, out: &mut Row) {
         let p = [p.x * self.inv_beta, p.y, p.z];
@@ -118,7 +123,7 @@ impl Horseshoes {
                 &self.by[r.clone()],
                 &self.bz[r.clone()],
             ];
-            if c == own {
+            if self.component_ids[c] == own {
                 exact(
                     p,
                     a,
@@ -318,17 +323,17 @@ mod tests {
             let mut points: Vec<(Vec3, usize)> = Vec::new();
             for (c, range) in h.components.iter().enumerate() {
                 for i in range.clone().step_by(7) {
-                    points.push((lattice.panels[i].control_point, c));
-                    points.push((lattice.panels[i].bound_midpoint(), c));
+                    points.push((lattice.panels[i].control_point, h.component_ids[c]));
+                    points.push((lattice.panels[i].bound_midpoint(), h.component_ids[c]));
                 }
             }
-            points.push((Vec3::new(2.0, 3.3, 0.7), 0));
+            points.push((Vec3::new(2.0, 3.3, 0.7), h.component_ids[0]));
             for (p, own) in points {
                 h.row(p, own, &mut row);
                 for (c, range) in h.components.iter().enumerate() {
                     for j in range.clone() {
                         let panel = &lattice.panels[j];
-                        let expected = if c == own {
+                        let expected = if h.component_ids[c] == own {
                             horseshoe(p, panel.bound_a, panel.bound_b, inv_beta)
                         } else {
                             let width = lattice.strips[panel.strip].width_m;

@@ -159,11 +159,11 @@ fn influence_matrix(lattice: &Lattice, inv_beta: f64) -> Mat<f64> {
     at
 }
 
-/// The component (index into `Horseshoes::components`) of every panel.
+/// The component id of every panel.
 fn component_indices(horseshoes: &Horseshoes, n: usize) -> Vec<usize> {
     let mut own = vec![0; n];
-    for (c, r) in horseshoes.components.iter().enumerate() {
-        own[r.clone()].iter_mut().for_each(|o| *o = c);
+    for (r, &id) in horseshoes.components.iter().zip(&horseshoes.component_ids) {
+        own[r.clone()].iter_mut().for_each(|o| *o = id);
     }
     own
 }
@@ -263,6 +263,10 @@ fn unit_right_hand_sides(lattice: &Lattice, center: Vec3) -> Mat<f64> {
         } else {
             lattice.control_normal(i, block - 1)
         };
+        // AVL's NOALBE: such a surface's tangency ignores the freestream.
+        if k < 3 && !lattice.strips[panel.strip].sees_freestream {
+            return 0.0;
+        }
         -unit_velocity(k, panel.control_point, center).dot(&normal)
     })
 }
@@ -299,9 +303,13 @@ fn trefftz_matrix(lattice: &Lattice) -> Vec<f64> {
     let mut t = vec![0.0; ns * ns];
     for (s, ss) in strips.iter().enumerate() {
         let centre = ss.trefftz_control;
-        let comp_s = lattice.surfaces[ss.surface].source;
+        let comp_s = lattice.surfaces[ss.surface].component;
         for (u, su) in strips.iter().enumerate() {
-            let core = if lattice.surfaces[su.surface].source == comp_s {
+            // AVL's TPFORC leaves NOLOAD strips out of the Trefftz plane.
+            if !ss.counts_loads || !su.counts_loads {
+                continue;
+            }
+            let core = if lattice.surfaces[su.surface].component == comp_s {
                 0.0
             } else {
                 CORE_PER_STRIP_WIDTH * su.width_m

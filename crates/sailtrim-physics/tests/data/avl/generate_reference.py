@@ -9,6 +9,12 @@ Drela & Youngren's AVL).  Usage, from any directory:
 
 It reads `rect_ar6.avl` and `sail_reference.avl` next to this script and
 (re)writes `reference.json` next to it.  See README.md for the conventions.
+
+With `--issue12` it instead runs the AVL files of `issue12/` (one per import
+mechanism of issue 12, and three complete aircraft) from inside that folder,
+so that AFILE and BFILE names resolve as AVL resolves them, and (re)writes
+`issue12/reference.json`.  For a file with a BODY it also runs the same file
+with the BODY block removed (`without_body`), which is what sailtrim models.
 """
 
 import datetime
@@ -213,7 +219,104 @@ def fd_checks(path, alpha, ctrl=None):
     return out
 
 
+ISSUE12 = os.path.join(HERE, "issue12")
+
+# file -> (alpha values in degrees, iYsym-symmetric: lateral numbers not compared)
+ISSUE12_CASES = {
+    "m01_afile.avl": (0.0, 4.0),
+    "m02_nspan.avl": (0.0, 4.0),
+    "m03_interp.avl": (0.0, 4.0),
+    "m04_cdp.avl": (0.0, 4.0),
+    "m05_spacing.avl": (0.0, 4.0),
+    "m06_freetext.avl": (0.0, 4.0),
+    "m07_component.avl": (0.0, 4.0),
+    "m08_claf_le.avl": (0.0, 4.0),
+    "m09_flags.avl": (0.0, 4.0),
+    "a1_glider.avl": (0.0, 3.0),
+    "a2_flying_wing.avl": (0.0, 3.0),
+    "a3_canard.avl": (0.0, 3.0),
+}
+
+
+def strip_bodies(text):
+    """The AVL text without its BODY blocks (BODY up to the next SURFACE or the end)."""
+    out, skipping = [], False
+    for line in text.splitlines():
+        key = line.strip()[:4].upper()
+        if key == "BODY":
+            skipping = True
+        elif key == "SURF":
+            skipping = False
+        if not skipping:
+            out.append(line)
+    return "\n".join(out) + "\n"
+
+
+def issue12_record(path, alphas):
+    rec = {"runs": []}
+    for a in alphas:
+        s = solver(path)
+        run(s, alpha=a, mach=0.0)
+        t = s.get_total_forces()
+        d = s.get_stab_derivs()
+        r = {
+            "alpha_deg": a,
+            "CL": f(t["CL"]),
+            "CD": f(t["CD"]),
+            "CDff": f(t["CDff"]),
+            "CDv": f(t["CDv"]),
+            "CY": f(t["CY"]),
+            "Cl": f(t["Cl"]),
+            "Cm": f(t["Cm"]),
+            "Cn": f(t["Cn"]),
+            "CL_alpha": f(d["dCL/dalpha"]),
+            "Cm_alpha": f(d["dCm/dalpha"]),
+            "x_np": f(d["neutral point"]),
+        }
+        if s.get_control_names():
+            r["control_derivatives_per_deg"] = control_derivs(s)
+        rec["runs"].append(r)
+    rec["mesh"] = mesh_info(solver(path))
+    return rec
+
+
+def issue12():
+    os.chdir(ISSUE12)
+    out = {
+        "provenance": {
+            "generator": "crates/sailtrim-physics/tests/data/avl/generate_reference.py --issue12",
+            "avl_version": f(solver(os.path.join(HERE, "rect_ar6.avl")).get_avl_fort_arr("CASE_R", "VERSION")),
+            "optvl_version": md.version("optvl"),
+            "numpy_version": np.__version__,
+            "python_version": platform.python_version(),
+            "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+            "exec_tol": TOL,
+            "units": "angles deg; alpha derivatives per rad; control derivatives per deg; x_np in file units",
+        },
+        "cases": {},
+    }
+    for name, alphas in ISSUE12_CASES.items():
+        text = open(name).read()
+        rec = issue12_record(name, alphas)
+        if any(l.strip()[:4].upper() == "BODY" for l in text.splitlines()):
+            bare = "_without_body_" + name
+            with open(bare, "w") as fh:
+                fh.write(strip_bodies(text))
+            try:
+                rec["without_body"] = issue12_record(bare, alphas)
+            finally:
+                os.remove(bare)
+        out["cases"][name] = rec
+        print(name, rec["runs"][-1]["CL"])
+    with open(os.path.join(ISSUE12, "reference.json"), "w") as fh:
+        json.dump(out, fh, indent=1)
+        fh.write("\n")
+    print("wrote", os.path.join(ISSUE12, "reference.json"))
+
+
 def main():
+    if "--issue12" in sys.argv[1:]:
+        return issue12()
     ref = {}
     s0 = solver(RECT)
     ref["provenance"] = {

@@ -1,0 +1,217 @@
+//! Issue 12: every import mechanism on an AVL file of its own, and three
+//! complete aircraft, against AVL 3.52 (optvl) on the same files.
+//!
+//! Inputs, airfoil files and numbers are in `tests/data/avl/issue12/`
+//! (`generate_reference.py --issue12` wrote `reference.json`). A file with a
+//! BODY is compared with AVL's run of the same file without the body (what
+//! sailtrim models, with a warning); AVL's own body effect is printed.
+
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+
+use sailtrim_physics::geometry::GeometryLimits;
+use sailtrim_physics::geometry::avl::{AvlFile, parse_avl_with};
+use sailtrim_physics::geometry::mesh::Lattice;
+use sailtrim_physics::vlm::{AeroResult, Condition, VlmSystem};
+
+fn dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/avl/issue12")
+}
+
+fn reference() -> serde_json::Value {
+    let text = std::fs::read_to_string(dir().join("reference.json")).expect("reference.json");
+    serde_json::from_str(&text).expect("reference.json parses")
+}
+
+/// Parses `name`, resolving AFILE names in the data folder as AVL would in its
+/// working directory.
+pub(crate) fn parse_case(name: &str) -> AvlFile {
+    let text = std::fs::read_to_string(dir().join(name)).expect("case file");
+    let airfoils = |file: &str| std::fs::read_to_string(dir().join(file)).ok();
+    parse_avl_with(&text, &airfoils).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn solve(file: &AvlFile, alpha_deg: f64) -> (AeroResult, Vec<String>) {
+    let lattice = Lattice::new(&file.geometry, &GeometryLimits::default()).expect("lattice");
+    let controls = lattice.controls.clone();
+    let system = VlmSystem::new(lattice, file.mach).expect("system");
+    let condition = Condition {
+        alpha_rad: alpha_deg.to_radians(),
+        controls_rad: vec![0.0; controls.len()],
+        ..Condition::default()
+    };
+    (
+        system.evaluate_with_derivatives(&condition).expect("evaluate"),
+        controls,
+    )
+}
+
+fn num(v: &serde_json::Value, key: &str) -> f64 {
+    v.get(key)
+        .and_then(serde_json::Value::as_f64)
+        .unwrap_or_else(|| panic!("no number {key}"))
+}
+
+/// `(quantity, sailtrim, AVL, scale)`: compared as |s − a| / max(|a|, scale).
+type Row = (String, f64, f64, f64);
+
+fn rows(file: &AvlFile, run: &serde_json::Value, lateral: bool) -> Vec<Row> {
+    let alpha = num(run, "alpha_deg");
+    let (r, controls) = solve(file, alpha);
+    let c = r.coefficients();
+    let d = r.derivatives.as_ref().expect("derivatives");
+    let reference = &file.geometry.reference;
+    let mut out: Vec<Row> = vec![
+        ("CL".into(), c.cl, num(run, "CL"), 1e-2),
+        ("CDi (CDff)".into(), c.cdi, num(run, "CDff"), 1e-4),
+        ("CDv (profile)".into(), c.cd_profile, num(run, "CDv"), 1e-4),
+        ("Cm".into(), c.pitch, num(run, "Cm"), 1e-2),
+        ("CL_alpha".into(), d.alpha.coefficients.cl, num(run, "CL_alpha"), 1e-2),
+        ("Cm_alpha".into(), d.alpha.coefficients.pitch, num(run, "Cm_alpha"), 1e-2),
+        (
+            "x_np / Cref".into(),
+            d.neutral_point_x_m(reference.point_m.x, reference.chord_m) / reference.chord_m,
+            num(run, "x_np") / reference.chord_m,
+            1.0,
+        ),
+    ];
+    if lateral {
+        out.push(("CY".into(), c.cy, num(run, "CY"), 1e-2));
+        out.push(("Cl".into(), c.roll, num(run, "Cl"), 1e-2));
+        out.push(("Cn".into(), c.yaw, num(run, "Cn"), 1e-2));
+    }
+    if let Some(cd) = run.get("control_derivatives_per_deg") {
+        let per_deg = PI / 180.0;
+        for (k, name) in controls.iter().enumerate() {
+            let s = &d.controls[k].coefficients;
+            let mut pairs = vec![("CL", s.cl), ("Cm", s.pitch)];
+            if lateral {
+                pairs.extend([("CY", s.cy), ("Cl", s.roll), ("Cn", s.yaw)]);
+            }
+            for (q, ours) in pairs {
+                let key = format!("{q}_d{name}");
+                out.push((format!("{key} /deg"), ours * per_deg, num(cd, &key), 1e-4));
+            }
+        }
+    }
+    out
+}
+
+fn compare(name: &str, tol: f64) -> f64 {
+    let refs = reference();
+    let case = &refs["cases"][name];
+    let file = parse_case(name);
+    let iysym = file
+        .warnings
+        .iter()
+        .any(|w| w.keyword == "iYsym");
+    let avl = case.get("without_body").unwrap_or(case);
+    let mut worst = 0.0f64;
+    let mut failures = Vec::new();
+    for run in avl["runs"].as_array().expect("runs") {
+        for (q, ours, theirs, scale) in rows(&file, run, !iysym) {
+            let rel = (ours - theirs).abs() / theirs.abs().max(scale);
+            worst = worst.max(rel);
+            let line = format!(
+                "{name} alpha {:>4}: {q:<22} sailtrim {ours:>14.8} AVL {theirs:>14.8} rel {rel:.1e}",
+                num(run, "alpha_deg")
+            );
+            println!("{line}");
+            if rel > tol {
+                failures.push(line);
+            }
+        }
+    }
+    if let Some(bare) = case.get("without_body") {
+        // AVL's body effect: with versus without its BODY.
+        for (with, without) in case["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(bare["runs"].as_array().unwrap())
+        {
+            for q in ["CL", "Cm", "CL_alpha", "Cm_alpha", "x_np"] {
+                let (a, b) = (num(with, q), num(without, q));
+                println!(
+                    "{name} alpha {:>4}: AVL body effect on {q}: {a:.6} with, {b:.6} without ({:+.2e} relative)",
+                    num(with, "alpha_deg"),
+                    (a - b) / b.abs().max(1e-2)
+                );
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    worst
+}
+
+#[test]
+fn afile_camber_lines_match_avl() {
+    compare("m01_afile.avl", 1e-4);
+}
+
+#[test]
+fn per_section_and_surface_wide_nspan_match_avl() {
+    compare("m02_nspan.avl", 1e-4);
+}
+
+#[test]
+fn twist_camber_and_hinge_are_interpolated_by_chord_as_avl_does() {
+    compare("m03_interp.avl", 1e-4);
+}
+
+#[test]
+fn the_header_cdp_is_added_to_cd() {
+    compare("m04_cdp.avl", 1e-4);
+    let f = parse_case("m04_cdp.avl");
+    assert_eq!(f.geometry.reference.cd_parasite, 0.0213);
+}
+
+#[test]
+fn blended_spacing_parameters_match_avl() {
+    compare("m05_spacing.avl", 1e-4);
+}
+
+#[test]
+fn free_text_after_the_numbers_is_ignored_as_avl_does() {
+    compare("m06_freetext.avl", 1e-4);
+}
+
+#[test]
+fn surfaces_of_one_component_match_avl() {
+    compare("m07_component.avl", 1e-4);
+}
+
+#[test]
+fn claf_and_leading_edge_controls_match_avl() {
+    compare("m08_claf_le.avl", 1e-4);
+}
+
+#[test]
+fn noalbe_noload_design_and_sgndup_match_avl() {
+    compare("m09_flags.avl", 1e-4);
+    let f = parse_case("m09_flags.avl");
+    assert!(
+        f.warnings.iter().any(|w| w.keyword == "DESIGN"),
+        "{:?}",
+        f.warnings
+    );
+}
+
+#[test]
+fn a_glider_with_airfoil_files_controls_and_a_body_matches_avl_without_its_body() {
+    compare("a1_glider.avl", 1e-4);
+    let f = parse_case("a1_glider.avl");
+    let body: Vec<_> = f.warnings.iter().filter(|w| w.keyword == "BODY").collect();
+    assert_eq!(body.len(), 1, "{:?}", f.warnings);
+    assert!(body[0].message.contains("not modelled"), "{}", body[0].message);
+}
+
+#[test]
+fn a_flying_wing_with_winglets_matches_avl_without_its_body() {
+    compare("a2_flying_wing.avl", 1e-4);
+}
+
+#[test]
+fn a_canard_on_a_symmetry_plane_matches_avl_without_its_body() {
+    compare("a3_canard.avl", 1e-4);
+}
