@@ -167,8 +167,16 @@ fn naca_camber_is_set_on_the_section_it_follows() {
     );
     // Numbers after the designation are ignored (AVL reads one integer);
     // an x/c range goes on the keyword line and is stretched over the chord.
-    let plain = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nNACA\n6409 0.0 1.0\n");
-    let ranged = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nNACA 0.5 1.0\n6409\n");
+    let plain = wing(
+        0,
+        "4 1.0 8 1.0",
+        "SECTION\n0 -1 0 1 0\nNACA\n6409 0.0 1.0\n",
+    );
+    let ranged = wing(
+        0,
+        "4 1.0 8 1.0",
+        "SECTION\n0 -1 0 1 0\nNACA 0.5 1.0\n6409\n",
+    );
     let slope = |t: &str, x: f64| parse_ok(t).geometry.surfaces[0].sections[0].camber.slope(x);
     assert!((slope(&plain, 0.2) - Camber::naca("6409").unwrap().slope(0.2)).abs() < 1e-3);
     // x/c = 0 of the ranged line is x/c = 0.5 of the airfoil.
@@ -369,12 +377,20 @@ fn a_body_is_skipped_with_a_warning_that_names_it() {
     assert_eq!(f.warnings.len(), 1);
     let w = &f.warnings[0];
     assert_eq!((w.line, w.keyword.as_str()), (6, "BODY"));
-    assert!(w.message.contains("\"Fuselage\" is not modelled"), "{}", w.message);
+    assert!(
+        w.message.contains("\"Fuselage\" is not modelled"),
+        "{}",
+        w.message
+    );
 }
 
 #[test]
 fn an_afile_without_its_text_names_the_line_and_the_file() {
-    let text = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nAFILE\n\"my foil.dat\"\n");
+    let text = wing(
+        0,
+        "4 1.0 8 1.0",
+        "SECTION\n0 -1 0 1 0\nAFILE\n\"my foil.dat\"\n",
+    );
     assert_eq!(
         parse_err(&text),
         AvlError::MissingAirfoil {
@@ -385,7 +401,10 @@ fn an_afile_without_its_text_names_the_line_and_the_file() {
     // A broken file is reported with the AFILE line and the file's own line.
     let broken = |_: &str| Some("name\n1 0\n0.5 x\n".to_string());
     let e = sailtrim_physics::geometry::avl::parse_avl_with(&text, &broken).unwrap_err();
-    assert!(matches!(e, AvlError::Airfoil { ref file, .. } if file == "my foil.dat"), "{e}");
+    assert!(
+        matches!(e, AvlError::Airfoil { ref file, .. } if file == "my foil.dat"),
+        "{e}"
+    );
     assert!(e.to_string().contains("line 3"), "{e}");
 }
 
@@ -458,13 +477,21 @@ fn a_chord_made_negative_by_scale_is_reported_at_the_scale_line() {
 
 #[test]
 fn a_missing_header_line_is_reported_where_the_numbers_do_not_fit() {
-    // The Mach line is missing: line 2 holds iYsym iZsym Zsym.
+    // The Mach line is missing: AVL reads Mach from the first number of line 2
+    // (its list-directed read ignores the rest), then iYsym iZsym Zsym from
+    // line 3, "8.0 1.0 8.0": iZsym = 1, which sailtrim refuses there.
     let text = "case\n0 0 0.0\n8.0 1.0 8.0\n0.25 0 0\nSURFACE\nWing\n4 1 8 1\n";
+    assert!(matches!(
+        parse_err(text),
+        AvlError::Invalid { line: 3, ref reason } if reason.contains("iZsym")
+    ));
+    // A line without the numbers a header line needs is reported with what was expected.
+    let text = "case\nfast\n0 0 0.0\n8.0 1.0 8.0\n0.25 0 0\nSURFACE\nWing\n4 1 8 1\n";
     match parse_err(text) {
         AvlError::Expected { line, what, found } => {
             assert_eq!(line, 2);
             assert_eq!(what, "1 number: Mach");
-            assert_eq!(found, "0 0 0.0");
+            assert_eq!(found, "fast");
         }
         other => panic!("{other:?}"),
     }
@@ -543,9 +570,21 @@ fn a_control_before_any_section_is_invalid() {
 
 #[test]
 fn control_lines_take_avl_defaults_and_leading_edge_hinges() {
-    let short = wing(0, "4 1.0 8 1.0", "SECTION\n0 -1 0 1 0\nCONTROL\nflap 0.5 0.7\n");
+    let short = wing(
+        0,
+        "4 1.0 8 1.0",
+        "SECTION\n0 -1 0 1 0\nCONTROL\nflap 0.5 0.7\n",
+    );
     let c = &parse_ok(&short).geometry.surfaces[0].sections[0].controls[0];
-    assert_eq!((c.gain, c.hinge_chord_fraction, c.hinge_axis, c.duplicate_sign), (0.5, 0.7, None, 1.0));
+    assert_eq!(
+        (
+            c.gain,
+            c.hinge_chord_fraction,
+            c.hinge_axis,
+            c.duplicate_sign
+        ),
+        (0.5, 0.7, None, 1.0)
+    );
     let leading = wing(
         0,
         "4 1.0 8 1.0",

@@ -61,7 +61,9 @@ pub enum AirfoilError {
     NotACoordinate { line: usize, found: String },
     #[error("the file has {count} coordinate points; an airfoil needs at least 3")]
     TooFewPoints { count: usize },
-    #[error("two consecutive points coincide at line {line}; the contour spline needs distinct points")]
+    #[error(
+        "two consecutive points coincide at line {line}; the contour spline needs distinct points"
+    )]
     RepeatedPoint { line: usize },
     #[error("{0}")]
     Degenerate(String),
@@ -168,7 +170,9 @@ impl Airfoil {
         let area: f64 = x
             .windows(2)
             .zip(y.windows(2))
-            .map(|(xs, ys)| 0.25 * ((xs[1] + xs[0]) * (ys[1] - ys[0]) - (ys[1] + ys[0]) * (xs[1] - xs[0])))
+            .map(|(xs, ys)| {
+                0.25 * ((xs[1] + xs[0]) * (ys[1] - ys[0]) - (ys[1] + ys[0]) * (xs[1] - xs[0]))
+            })
             .sum();
         if area < 0.0 {
             x.reverse();
@@ -214,7 +218,9 @@ impl Airfoil {
 
     /// [`Airfoil::camber_slopes`] as a [`super::Camber`].
     pub fn camber(&self, x_min: f64, x_max: f64) -> Result<super::Camber, AirfoilError> {
-        Ok(super::Camber::Table(Arc::new(self.camber_slopes(x_min, x_max)?)))
+        Ok(super::Camber::Table(Arc::new(
+            self.camber_slopes(x_min, x_max)?,
+        )))
     }
 }
 
@@ -353,7 +359,8 @@ fn spline_eval(ss: f64, x: &[f64], xs: &[f64], s: &[f64]) -> [f64; 3] {
     let cx1 = ds * xs[i - 1] - x[i] + x[i - 1];
     let cx2 = ds * xs[i] - x[i] + x[i - 1];
     let value = t * x[i] + (1.0 - t) * x[i - 1] + (t - t * t) * ((1.0 - t) * cx1 - t * cx2);
-    let d1 = (x[i] - x[i - 1] + (1.0 - 4.0 * t + 3.0 * t * t) * cx1 + t * (3.0 * t - 2.0) * cx2) / ds;
+    let d1 =
+        (x[i] - x[i - 1] + (1.0 - 4.0 * t + 3.0 * t * t) * cx1 + t * (3.0 * t - 2.0) * cx2) / ds;
     let d2 = ((6.0 * t - 4.0) * cx1 + (6.0 * t - 2.0) * cx2) / (ds * ds);
     [value, d1, d2]
 }
@@ -413,11 +420,15 @@ mod tests {
         for i in 0..=n {
             let beta = std::f64::consts::PI * i as f64 / n as f64;
             let x = 0.5 * (1.0 - beta.cos());
-            let yt = 5.0 * t
+            let yt = 5.0
+                * t
                 * (0.2969 * x.sqrt() - 0.126 * x - 0.3516 * x * x + 0.2843 * x.powi(3)
                     - 0.1036 * x.powi(4));
             let (yc, dyc) = if x < p {
-                (m / (p * p) * (2.0 * p * x - x * x), 2.0 * m / (p * p) * (p - x))
+                (
+                    m / (p * p) * (2.0 * p * x - x * x),
+                    2.0 * m / (p * p) * (p - x),
+                )
             } else {
                 (
                     m / ((1.0 - p) * (1.0 - p)) * (1.0 - 2.0 * p + 2.0 * p * x - x * x),
@@ -439,8 +450,9 @@ mod tests {
     }
 
     #[test]
-    fn the_mean_line_of_a_naca_4412_file_has_the_analytic_slope() {
-        let a = Airfoil::parse(&naca4(0.04, 0.4, 0.12, 80)).unwrap();
+    fn the_mean_line_of_a_thin_naca_4401_file_has_the_analytic_slope() {
+        // Thin, so that the mean of the surfaces at equal x is the mean line.
+        let a = Airfoil::parse(&naca4(0.04, 0.4, 0.01, 80)).unwrap();
         assert_eq!(a.name.as_deref(), Some("NACA test"));
         let t = a.camber_slopes(0.0, 1.0).unwrap();
         let exact = super::super::Camber::naca("4412").unwrap();
@@ -448,7 +460,11 @@ mod tests {
             let got = akima(&t.x, &t.slope, x).0;
             // The mean of the surfaces at equal x is not the mean line at
             // that x (the thickness is laid normal to it): close, not equal.
-            assert!((got - exact.slope(x)).abs() < 0.01, "x {x}: {got} vs {}", exact.slope(x));
+            assert!(
+                (got - exact.slope(x)).abs() < 0.01,
+                "x {x}: {got} vs {}",
+                exact.slope(x)
+            );
         }
     }
 

@@ -388,10 +388,14 @@ pub fn parse_avl_with(
                 });
             }
             "NOAL" => {
-                in_surface(&mut current, line, "NOALBE")?.options.sees_freestream = false;
+                in_surface(&mut current, line, "NOALBE")?
+                    .options
+                    .sees_freestream = false;
             }
             "NOLO" => {
-                in_surface(&mut current, line, "NOLOAD")?.options.counts_loads = false;
+                in_surface(&mut current, line, "NOLOAD")?
+                    .options
+                    .counts_loads = false;
             }
             "CDCL" => {
                 return Err(AvlError::UnsupportedKeyword {
@@ -744,7 +748,10 @@ fn numbers(line: Line<'_>, min: usize, max: usize, what: &str) -> Result<Vec<f64
 /// The optional `X1 X2` chord range after a NACA, AIRFOIL or AFILE keyword,
 /// clamped to 0 … 1 (ainput.f); the whole chord when absent.
 fn chord_range(line: Line<'_>) -> (f64, f64) {
-    let rest = line.text.split_once(char::is_whitespace).map_or("", |(_, r)| r);
+    let rest = line
+        .text
+        .split_once(char::is_whitespace)
+        .map_or("", |(_, r)| r);
     match leading_numbers(rest).as_slice() {
         [a, b, ..] => (a.max(0.0), b.min(1.0)),
         _ => (0.0, 1.0),
@@ -830,7 +837,11 @@ fn spacing(value: f64, name: &str, line: usize, direction: Direction) -> Result<
 /// camber line is.
 fn naca(line: Line<'_>, x1: f64, x2: f64) -> Result<Camber, AvlError> {
     const WHAT: &str = "a NACA 4-digit designation such as 4412";
-    let digits = line.text.split(is_separator).find(|t| !t.is_empty()).unwrap_or("");
+    let digits = line
+        .text
+        .split(is_separator)
+        .find(|t| !t.is_empty())
+        .unwrap_or("");
     if digits.is_empty() || !digits.chars().all(|c| c.is_ascii_digit()) {
         return Err(expected(line, WHAT));
     }
@@ -990,18 +1001,16 @@ impl SurfaceDraft {
             .text
             .to_string();
         let data = reader.data(line, "SURFACE", "Nchord Cspace [Nspan Sspace]")?;
-        let v = numbers(
-            data,
-            2,
-            4,
-            "2 or 4 numbers: Nchord Cspace [Nspan Sspace]",
-        )?;
+        let v = numbers(data, 2, 4, "2 or 4 numbers: Nchord Cspace [Nspan Sspace]")?;
         let chordwise_panels = count(v[0], "Nchord", data.number)?;
         let chordwise_spacing = spacing(v[1], "Cspace", data.number, Direction::Chordwise)?;
         let spanwise = if v.len() == 4 {
             match count(v[2], "Nspan", data.number)? {
                 0 => None,
-                n => Some((n, spacing(v[3], "Sspace", data.number, Direction::Spanwise)?)),
+                n => Some((
+                    n,
+                    spacing(v[3], "Sspace", data.number, Direction::Spanwise)?,
+                )),
             }
         } else {
             None
@@ -1153,6 +1162,7 @@ impl SurfaceDraft {
                     Some(c) => usize::try_from(c).unwrap_or(usize::MAX / 2),
                     None => self.avl_index,
                 }),
+                mirror_is_symmetry_image: header.mirror_about_y0,
                 ..self.options
             },
         };
@@ -1165,7 +1175,12 @@ impl SurfaceDraft {
     fn per_section_spanwise(&self) -> Result<(usize, Spacing, usize, SpanwiseLayout), AvlError> {
         let Some((_last, starts)) = self.sections.split_last() else {
             // No section: validation reports the surface.
-            return Ok((0, Spacing::default(), self.data_line, SpanwiseLayout::PerSegment(vec![])));
+            return Ok((
+                0,
+                Spacing::default(),
+                self.data_line,
+                SpanwiseLayout::PerSegment(vec![]),
+            ));
         };
         let mut list = Vec::with_capacity(starts.len());
         let mut total = 0usize;
@@ -1178,7 +1193,10 @@ impl SurfaceDraft {
                 ),
             };
             total = total.saturating_add(strips);
-            list.push(SegmentStrips { strips, spacing: sp });
+            list.push(SegmentStrips {
+                strips,
+                spacing: sp,
+            });
         }
         let line = starts.first().map_or(self.data_line, |s| s.data_line);
         if total == 0 && !starts.is_empty() {

@@ -60,7 +60,9 @@ impl Camber {
             Camber::FlatPlate => Ok(()),
             Camber::Table(ref t) => {
                 if t.x.len() < 2 || t.x.len() != t.slope.len() {
-                    return Err("a camber table needs at least 2 points, as many slopes as x".into());
+                    return Err(
+                        "a camber table needs at least 2 points, as many slopes as x".into(),
+                    );
                 }
                 if t.x.iter().chain(&t.slope).any(|v| !v.is_finite()) {
                     return Err("a camber table must hold finite numbers".into());

@@ -106,6 +106,8 @@ pub struct LatticeSurface {
     /// geometry surface's [`super::SurfaceOptions::component`], or a
     /// component of its own (shared with its mirror image).
     pub component: usize,
+    /// An AVL `iYsym = 1` image ([`super::SurfaceOptions::mirror_is_symmetry_image`]).
+    pub symmetry_image: bool,
     pub first_strip: usize,
     pub strip_count: usize,
 }
@@ -206,10 +208,8 @@ impl Lattice {
             },
             source,
             mirrored: original.is_some(),
-            component: surface
-                .options
-                .component
-                .unwrap_or(OWN_COMPONENT + source),
+            component: surface.options.component.unwrap_or(OWN_COMPONENT + source),
+            symmetry_image: original.is_some() && surface.options.mirror_is_symmetry_image,
             first_strip,
             strip_count: self.strips.len() - first_strip,
         });
@@ -229,7 +229,11 @@ impl Lattice {
         // Flow tangency is imposed at the spacing's control station `tc`.
         let (le_c, c_c) = seg.leading_edge_and_chord(tc);
         let twist = seg.twist(tc);
-        let claf = seg.chord_weighted(tc, seg.a.options.lift_slope_factor, seg.b.options.lift_slope_factor);
+        let claf = seg.chord_weighted(
+            tc,
+            seg.a.options.lift_slope_factor,
+            seg.b.options.lift_slope_factor,
+        );
         let chord_stations =
             chordwise_stations(surface.chordwise_spacing, surface.chordwise_panels, claf);
         let width = spanwise_yz(le_a, le_b).norm();
@@ -245,14 +249,21 @@ impl Lattice {
         } in &chord_stations
         {
             let slope = Camber::blended_slope(&seg.a.camber, &seg.b.camber, chords, tc, fc);
-            // Nose-up twist tilts the normal aft (towards +x), a camber
-            // line rising aft tilts it forward: φ = atan(dz/dx) − twist.
-            let phi = slope.atan() - twist;
-            let normal = seg.normal * phi.cos() - Vec3::x() * phi.sin();
+            let bound_a = le_a + Vec3::x() * (c_a * fb);
+            let bound_b = le_b + Vec3::x() * (c_b * fb);
+            // AVL's ENCALC (amake.f): the chord direction, turned by
+            // ang = incidence − atan(camber slope) about the strip's
+            // spanwise axis, crossed with the panel's own bound vortex. Nose-up
+            // twist tilts the normal aft, a camber line rising aft tilts it
+            // forward; on a swept bound vortex the normal leans with it.
+            let ang = twist - slope.atan();
+            let (sin, cos) = ang.sin_cos();
+            let chordwise = Vec3::x() * cos - seg.normal * sin;
+            let normal = unit_or_zero(chordwise.cross(&unit_or_zero(bound_b - bound_a)));
             self.panels.push(Panel {
                 strip: strip_index,
-                bound_a: le_a + Vec3::x() * (c_a * fb),
-                bound_b: le_b + Vec3::x() * (c_b * fb),
+                bound_a,
+                bound_b,
                 control_point: le_c + Vec3::x() * (c_c * fc),
                 normal,
                 area_m2: (f1 - f0) * c_m * width,
@@ -467,7 +478,11 @@ fn cspacer(n: usize, p: f64, claf: f64) -> Vec<ChordStation> {
             [f(th2), f(th2 + dth2), f(th2 + dth2 + 2.0 * dth2 * claf)]
         } else {
             let th2 = (4 * i - 4) as f64 * dth2;
-            [th2.sin(), (th2 + dth2).sin(), (th2 + dth2 + 2.0 * dth2 * claf).sin()]
+            [
+                th2.sin(),
+                (th2 + dth2).sin(),
+                (th2 + dth2 + 2.0 * dth2 * claf).sin(),
+            ]
         };
         let mut out = [0.0; 3];
         for k in 0..3 {
@@ -682,7 +697,8 @@ fn check_overlaps(geometry: &Geometry, lattice: &Lattice) -> Result<(), Geometry
                     b.leading_edge_m + Vec3::x() * b.chord_m,
                     b.leading_edge_m,
                 ];
-                let normal = unit_or_zero((corners[2] - corners[0]).cross(&(corners[3] - corners[1])));
+                let normal =
+                    unit_or_zero((corners[2] - corners[0]).cross(&(corners[3] - corners[1])));
                 quads.push((
                     index,
                     Quad {

@@ -141,9 +141,14 @@ pub struct SurfaceOptions {
     /// `false`: the freestream (α, β) does not enter this surface's flow
     /// tangency, the body rates still do (AVL's `NOALBE`).
     pub sees_freestream: bool,
-    /// `false`: the surface's forces, moments and Trefftz-plane circulation
-    /// are left out of the totals (AVL's `NOLOAD`).
+    /// `false`: the surface's forces, moments and Trefftz-plane drag are
+    /// left out of the totals (AVL's `NOLOAD`).
     pub counts_loads: bool,
+    /// The mirror copy stands for AVL's `iYsym = 1` image rather than a
+    /// `YDUPLICATE` surface: in the Trefftz plane AVL's images induce without
+    /// a vortex core on the real surfaces (atpforc.f `TPFORC`), so this copy
+    /// and the real surfaces see each other without one.
+    pub mirror_is_symmetry_image: bool,
 }
 
 impl Default for SurfaceOptions {
@@ -153,6 +158,7 @@ impl Default for SurfaceOptions {
             component: None,
             sees_freestream: true,
             counts_loads: true,
+            mirror_is_symmetry_image: false,
         }
     }
 }
@@ -439,7 +445,10 @@ impl Geometry {
         positive(self.reference.chord_m, reference_at("reference.chord_m"))?;
         positive(self.reference.span_m, reference_at("reference.span_m"))?;
         vec_finite(self.reference.point_m, reference_at("reference.point_m"))?;
-        let cdp = finite(self.reference.cd_parasite, reference_at("reference.cd_parasite"))?;
+        let cdp = finite(
+            self.reference.cd_parasite,
+            reference_at("reference.cd_parasite"),
+        )?;
         if cdp < 0.0 {
             return Err(GeometryError::OutOfRange {
                 at: reference_at("reference.cd_parasite")(),

@@ -384,7 +384,11 @@ impl VlmSystem {
             total,
             applied,
             moment,
-            [induced_drag, near_field_drag, profile_drag + self.parasite_drag()],
+            [
+                induced_drag,
+                near_field_drag,
+                profile_drag + self.parasite_drag(),
+            ],
             inputs,
             None,
         );
@@ -542,8 +546,9 @@ impl VlmSystem {
         let d_applied = dforce;
         // total = applied + V̂ (D_T − D_nf)
         let parasite = self.parasite_drag();
-        let total =
-            applied + inputs.freestream * (induced - near_field_drag) + inputs.freestream * parasite;
+        let total = applied
+            + inputs.freestream * (induced - near_field_drag)
+            + inputs.freestream * parasite;
         let d_total = d_applied
             + inputs.freestream * (d_induced - d_near_field_drag)
             + dv * (induced - near_field_drag + parasite);

@@ -305,11 +305,16 @@ fn trefftz_matrix(lattice: &Lattice) -> Vec<f64> {
         let centre = ss.trefftz_control;
         let comp_s = lattice.surfaces[ss.surface].component;
         for (u, su) in strips.iter().enumerate() {
-            // AVL's TPFORC leaves NOLOAD strips out of the Trefftz plane.
-            if !ss.counts_loads || !su.counts_loads {
+            // AVL's TPFORC: a NOLOAD strip's wake still induces (the
+            // LFLOAD test on inducers is commented out there, "Bug 6/13/14
+            // HHY"), but its own drag is not counted.
+            if !ss.counts_loads {
                 continue;
             }
-            let core = if lattice.surfaces[su.surface].component == comp_s {
+            // AVL's iYsym images induce on the real half without a core.
+            let image = lattice.surfaces[ss.surface].symmetry_image
+                != lattice.surfaces[su.surface].symmetry_image;
+            let core = if image || lattice.surfaces[su.surface].component == comp_s {
                 0.0
             } else {
                 CORE_PER_STRIP_WIDTH * su.width_m

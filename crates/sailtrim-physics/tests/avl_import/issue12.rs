@@ -41,7 +41,9 @@ fn solve(file: &AvlFile, alpha_deg: f64) -> (AeroResult, Vec<String>) {
         ..Condition::default()
     };
     (
-        system.evaluate_with_derivatives(&condition).expect("evaluate"),
+        system
+            .evaluate_with_derivatives(&condition)
+            .expect("evaluate"),
         controls,
     )
 }
@@ -66,8 +68,18 @@ fn rows(file: &AvlFile, run: &serde_json::Value, lateral: bool) -> Vec<Row> {
         ("CDi (CDff)".into(), c.cdi, num(run, "CDff"), 1e-4),
         ("CDv (profile)".into(), c.cd_profile, num(run, "CDv"), 1e-4),
         ("Cm".into(), c.pitch, num(run, "Cm"), 1e-2),
-        ("CL_alpha".into(), d.alpha.coefficients.cl, num(run, "CL_alpha"), 1e-2),
-        ("Cm_alpha".into(), d.alpha.coefficients.pitch, num(run, "Cm_alpha"), 1e-2),
+        (
+            "CL_alpha".into(),
+            d.alpha.coefficients.cl,
+            num(run, "CL_alpha"),
+            1e-2,
+        ),
+        (
+            "Cm_alpha".into(),
+            d.alpha.coefficients.pitch,
+            num(run, "Cm_alpha"),
+            1e-2,
+        ),
         (
             "x_np / Cref".into(),
             d.neutral_point_x_m(reference.point_m.x, reference.chord_m) / reference.chord_m,
@@ -101,10 +113,7 @@ fn compare(name: &str, tol: f64) -> f64 {
     let refs = reference();
     let case = &refs["cases"][name];
     let file = parse_case(name);
-    let iysym = file
-        .warnings
-        .iter()
-        .any(|w| w.keyword == "iYsym");
+    let iysym = file.warnings.iter().any(|w| w.keyword == "iYsym");
     let avl = case.get("without_body").unwrap_or(case);
     let mut worst = 0.0f64;
     let mut failures = Vec::new();
@@ -203,7 +212,11 @@ fn a_glider_with_airfoil_files_controls_and_a_body_matches_avl_without_its_body(
     let f = parse_case("a1_glider.avl");
     let body: Vec<_> = f.warnings.iter().filter(|w| w.keyword == "BODY").collect();
     assert_eq!(body.len(), 1, "{:?}", f.warnings);
-    assert!(body[0].message.contains("not modelled"), "{}", body[0].message);
+    assert!(
+        body[0].message.contains("not modelled"),
+        "{}",
+        body[0].message
+    );
 }
 
 #[test]
