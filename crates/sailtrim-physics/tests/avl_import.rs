@@ -344,20 +344,6 @@ fn spacing_parameters_map_to_the_distribution_avl_draws() {
 
 #[test]
 fn an_unsupported_keyword_is_reported_with_its_line() {
-    for keyword in ["NOWAKE", "CDCL"] {
-        let text = wing(
-            0,
-            "4 1.0 8 1.0",
-            &format!("SECTION\n0 -1 0 1 0\n{keyword}\n1.0\n"),
-        );
-        let e = parse_err(&text);
-        assert_eq!(e.line(), Some(line_of(&text, keyword)), "{keyword}: {e}");
-        assert!(
-            matches!(e, AvlError::UnsupportedKeyword { keyword: ref k, .. } if k == keyword),
-            "{keyword}: {e}"
-        );
-    }
-
     let unknown = wing(0, "4 1.0 8 1.0", "WINGLET\n");
     assert!(matches!(
         parse_err(&unknown),

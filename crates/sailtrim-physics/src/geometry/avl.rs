@@ -57,12 +57,14 @@
 //! | `SCALE` | `Xscale Yscale Zscale` | applied to every section's leading edge (chord × Xscale), before TRANSLATE |
 //! | `TRANSLATE` | `dX dY dZ` | added to every leading edge |
 //! | `ANGLE` | `dAinc` (degrees) | added to every section's incidence |
+//! | `NOWAKE` | — | [`SurfaceOptions::sheds_wake`] = false |
 //! | `NOALBE` | — | [`SurfaceOptions::sees_freestream`] = false |
 //! | `NOLOAD` | — | [`SurfaceOptions::counts_loads`] = false |
 //! | `SECTION` | `Xle Yle Zle Chord Ainc [Nspan Sspace]` | a [`Section`]; Ainc degrees → `twist_rad` |
 //! | `NACA [X1 X2]` | `dddd` | AVL's tabulated mean line (50 slopes, Akima spline) as a [`Camber::Table`] |
 //! | `AIRFOIL [X1 X2]` | `x y` lines | the mean line of the coordinates ([`super::airfoil`]) |
 //! | `AFILE [X1 X2]` | file name (quotes allowed) | the mean line of the file the caller gives; none is [`AvlError::MissingAirfoil`] |
+//! | `CDCL` | `CL1 CD1 CL2 CD2 CL3 CD3` | [`SectionOptions::cd_cl_polar`] of the last SECTION, or of every later one before the first; the VLM adds the strip drag as AVL's `SFFORC` does |
 //! | `CLAF` | `CLaf` | [`SectionOptions::lift_slope_factor`]; outside 0 … 2 it is 1, with a warning, as AVL does |
 //! | `CONTROL` | `name [gain Xhinge XYZhvec SgnDup]` | a [`SectionControl`] on the last SECTION (AVL's defaults 1, 0, 0 0 0, 1) |
 //! | `DESIGN` | `name [weight]` | nothing, with a warning: AVL's design variables are 0 unless set |
@@ -77,8 +79,8 @@
 //! negative Xhinge is AVL's leading-edge control over `0 … −Xhinge` of the
 //! chord. SgnDup is taken per interval from its first section (amake.f).
 //!
-//! `NOWAKE` and `CDCL` are refused ([`AvlError::UnsupportedKeyword`], with the
-//! reason), as is anything unknown (AVL skips unknown lines with a message).
+//! Anything unknown is refused ([`AvlError::UnsupportedKeyword`]; AVL skips
+//! unknown lines with a message).
 //! Keywords out of place (a SECTION before any SURFACE, a NACA or CONTROL
 //! before the surface's first SECTION) are [`AvlError::Invalid`].
 //!
@@ -118,7 +120,7 @@ use std::sync::Arc;
 use super::airfoil::{Airfoil, AirfoilError, AirfoilFormat};
 use super::camber::SlopeTable;
 use super::{
-    Camber, Geometry, GeometryError, GeometryLimits, Reference, Section, SectionControl,
+    Camber, CdClPolar, Geometry, GeometryError, GeometryLimits, Reference, Section, SectionControl,
     SectionOptions, SegmentStrips, Spacing, SpanwiseLayout, Surface, SurfaceOptions,
 };
 use crate::vector::Vec3;
@@ -378,14 +380,7 @@ pub fn parse_avl_with(
                 draft.component = Some(c);
             }
             "NOWA" => {
-                return Err(AvlError::UnsupportedKeyword {
-                    line: line.number,
-                    keyword: word.to_string(),
-                    reason: "a surface that sheds no wake (its strips without Kutta condition) \
-                             changes AVL's equations in a way sailtrim does not model; remove NOWAKE \
-                             or the surface"
-                        .into(),
-                });
+                in_surface(&mut current, line, "NOWAKE")?.options.sheds_wake = false;
             }
             "NOAL" => {
                 in_surface(&mut current, line, "NOALBE")?
@@ -398,13 +393,30 @@ pub fn parse_avl_with(
                     .counts_loads = false;
             }
             "CDCL" => {
-                return Err(AvlError::UnsupportedKeyword {
-                    line: line.number,
-                    keyword: word.to_string(),
-                    reason: "section CD(CL) polars are not imported (they change CD and Cm); \
-                             remove the CDCL lines, or give the profile drag as the header CDp"
-                        .into(),
-                });
+                let draft = in_surface(&mut current, line, "CDCL")?;
+                let data = reader.data(line, "CDCL", "CL1 CD1 CL2 CD2 CL3 CD3")?;
+                let v = numbers(data, 6, 6, "6 numbers: CL1 CD1 CL2 CD2 CL3 CD3")?;
+                // ainput.f: the three points sorted by CL (negative stall,
+                // minimum drag, positive stall).
+                let mut points = [[v[0], v[1]], [v[2], v[3]], [v[4], v[5]]];
+                points.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                if !(points[0][0] < points[1][0] && points[1][0] < points[2][0]) {
+                    return Err(invalid(
+                        data,
+                        "CDCL: the three CL values must differ (AVL then ignores the polar)".into(),
+                    ));
+                }
+                let polar = CdClPolar {
+                    negative: points[0],
+                    minimum: points[1],
+                    positive: points[2],
+                };
+                // Before the first SECTION it is the surface's polar, copied
+                // to each section that follows; after, the last section's.
+                match draft.sections.last_mut() {
+                    Some(section) => section.cd_cl = Some(polar),
+                    None => draft.cd_cl = Some(polar),
+                }
             }
             "CLAF" => {
                 let section = in_section(&mut current, line, "CLAF")?;
@@ -548,6 +560,7 @@ pub fn parse_avl_with(
                     camber_line: None,
                     controls: Vec::new(),
                     claf: 1.0,
+                    cd_cl: draft.cd_cl,
                 });
             }
             "NACA" => {
@@ -576,7 +589,7 @@ pub fn parse_avl_with(
                         keyword: word.to_string(),
                         reason: "not an AVL keyword sailtrim knows (it imports SURFACE, \
                                  COMPONENT/INDEX, YDUPLICATE, SCALE, TRANSLATE, ANGLE, SECTION, NACA, \
-                                 AIRFOIL, AFILE, CLAF, CONTROL, DESIGN, NOALBE, NOLOAD and BODY)"
+                                 AIRFOIL, AFILE, CDCL, CLAF, CONTROL, DESIGN, NOWAKE, NOALBE, NOLOAD and BODY)"
                             .into(),
                     }
                 });
@@ -925,6 +938,7 @@ struct SectionDraft {
     controls: Vec<(SectionControl, usize)>,
     /// CLAF, already checked (1.0 when absent or out of range).
     claf: f64,
+    cd_cl: Option<CdClPolar>,
 }
 
 struct SurfaceDraft {
@@ -938,6 +952,8 @@ struct SurfaceDraft {
     /// AVL's surface number (1-based, images counted).
     avl_index: usize,
     component: Option<i64>,
+    /// A CDCL given before the first SECTION.
+    cd_cl: Option<CdClPolar>,
     options: SurfaceOptions,
     ydup: Option<(f64, usize)>,
     scale: Option<(Vec3, usize)>,
@@ -1024,6 +1040,7 @@ impl SurfaceDraft {
             spanwise,
             avl_index: 0,
             component: None,
+            cd_cl: None,
             options: SurfaceOptions::default(),
             ydup: None,
             scale: None,
@@ -1088,6 +1105,7 @@ impl SurfaceDraft {
         for s in self.sections {
             let options = SectionOptions {
                 lift_slope_factor: s.claf,
+                cd_cl_polar: s.cd_cl,
             };
             let chord_m = s.chord * scale.x;
             let chord_line = match scale_line {

@@ -15,7 +15,9 @@
 //! linearly. The strips of a segment are laid by the surface's
 //! [`SpanwiseLayout`].
 
-use super::{Camber, Geometry, GeometryError, GeometryLimits, Location, ProfilePolar, Reference};
+use super::{
+    Camber, CdClPolar, Geometry, GeometryError, GeometryLimits, Location, ProfilePolar, Reference,
+};
 use super::{Section, Spacing, SpanwiseLayout, Surface, avl_blend, spanwise_yz};
 use crate::vector::{Vec3, unit_or_zero};
 
@@ -82,10 +84,26 @@ pub struct Strip {
     pub trefftz_control: [f64; 2],
     /// Profile polar of the surface.
     pub profile_polar: Option<ProfilePolar>,
+    /// AVL's section CD(CL) polar interpolated to this strip, with AVL's
+    /// strip chord (at the control station) and quarter-chord point there,
+    /// where its drag acts (aero.f `SFFORC`).
+    pub cd_cl: Option<StripCdCl>,
+    /// The surface's [`super::SurfaceOptions::sheds_wake`].
+    pub sheds_wake: bool,
     /// The surface's [`super::SurfaceOptions::sees_freestream`].
     pub sees_freestream: bool,
     /// The surface's [`super::SurfaceOptions::counts_loads`].
     pub counts_loads: bool,
+}
+
+/// A strip's CD(CL) polar and where AVL applies it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StripCdCl {
+    pub polar: CdClPolar,
+    /// Strip area as AVL takes it: chord at the control station × width, m².
+    pub area_m2: f64,
+    /// Quarter-chord point at the control station, m.
+    pub point_m: Vec3,
 }
 
 impl Strip {
@@ -295,6 +313,12 @@ impl Lattice {
             trefftz_b: [le_b.y, le_b.z],
             trefftz_control: [le_c.y, le_c.z],
             profile_polar: surface.profile_polar,
+            cd_cl: seg.cd_cl(tc).map(|polar| StripCdCl {
+                polar,
+                area_m2: c_c * width,
+                point_m: le_c + Vec3::x() * (0.25 * c_c),
+            }),
+            sheds_wake: surface.options.sheds_wake,
             sees_freestream: surface.options.sees_freestream,
             counts_loads: surface.options.counts_loads,
         });
@@ -405,6 +429,23 @@ impl<'a> Segment<'a> {
         let sin = ca * sa + t * (cb * sb - ca * sa);
         let cos = ca * cosa + t * (cb * cosb - ca * cosa);
         sin.atan2(cos)
+    }
+
+    /// The CD(CL) polar at `t`: AVL interpolates the six numbers linearly,
+    /// a section without a polar counting as zeros, and the strip has a
+    /// polar when the interpolated minimum drag is not zero (MAKESURF, CLCD).
+    fn cd_cl(&self, t: f64) -> Option<CdClPolar> {
+        let (a, b) = (self.a.options.cd_cl_polar, self.b.options.cd_cl_polar);
+        if a.is_none() && b.is_none() {
+            return None;
+        }
+        let pa = a.map_or([0.0; 6], CdClPolar::to_array);
+        let pb = b.map_or([0.0; 6], CdClPolar::to_array);
+        let mut p = [0.0; 6];
+        for k in 0..6 {
+            p[k] = (1.0 - t) * pa[k] + t * pb[k];
+        }
+        (p[3] != 0.0).then(|| CdClPolar::from_array(p))
     }
 
     /// `(1 − t)(c_a/c)·va + t(c_b/c)·vb` (MAKESURF's CLAFC, SLOPEC).
@@ -747,7 +788,7 @@ fn check_overlaps(geometry: &Geometry, lattice: &Lattice) -> Result<(), Geometry
                 };
                 return Err(GeometryError::Overlap {
                     at: at(own.min(*other)),
-                    other: at(own.max(*other)),
+                    other: Box::new(at(own.max(*other))),
                     reason: format!(
                         "surfaces \"{}\" and \"{}\" lie on each other (a control point of one is on the other), \
                          so their lift would be counted twice",

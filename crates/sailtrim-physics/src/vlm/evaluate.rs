@@ -327,6 +327,55 @@ impl VlmSystem {
         d / Q
     }
 
+    /// AVL's viscous force on a strip with a CD(CL) polar (aero.f `SFFORC`),
+    /// per unit V and ρ, and its derivative along `(dF, dcoef)`: the strip's
+    /// cl is its near-field force `strip_force` along the local lift
+    /// direction `unit(V∞ × (0, n_z, −n_y))` over `q·c·w` (chord at the
+    /// control station), the drag `cd(cl)·q·c·w` acts along the onset
+    /// velocity (freestream + rotation) at the quarter chord, scaled by its
+    /// magnitude, with no moment about that point. Returns `(F, dF, cd)`.
+    fn cd_cl_force(
+        &self,
+        v: &crate::geometry::mesh::StripCdCl,
+        strip: &crate::geometry::mesh::Strip,
+        strip_force: Vec3,
+        coef: &[f64],
+        derivative: Option<(Vec3, &[f64])>,
+    ) -> (Vec3, Vec3, f64) {
+        let qs = Q * v.area_m2;
+        let arm = v.point_m - self.rotation_center;
+        let v_inf = Vec3::new(coef[0], coef[1], coef[2]);
+        let omega = Vec3::new(coef[3], coef[4], coef[5]);
+        let veff = v_inf - omega.cross(&arm);
+        let mag = veff.norm();
+        let span = Vec3::new(0.0, strip.normal.z, -strip.normal.y);
+        let w = v_inf.cross(&span);
+        let wn = w.norm();
+        let lift = if wn == 0.0 { Vec3::z() } else { w / wn };
+        let cl = lift.dot(&strip_force) / qs;
+        let (cd, dcd) = v.polar.drag(cl);
+        let f = veff * (mag * cd * qs);
+        let df = derivative.map_or(Vec3::zeros(), |(dstrip, dcoef)| {
+            let dv_inf = Vec3::new(dcoef[0], dcoef[1], dcoef[2]);
+            let domega = Vec3::new(dcoef[3], dcoef[4], dcoef[5]);
+            let dveff = dv_inf - domega.cross(&arm);
+            let dlift = if wn == 0.0 {
+                Vec3::zeros()
+            } else {
+                let dw = dv_inf.cross(&span);
+                (dw - lift * lift.dot(&dw)) / wn
+            };
+            let dcl = (lift.dot(&dstrip) + dlift.dot(&strip_force)) / qs;
+            let dmag = if mag == 0.0 {
+                0.0
+            } else {
+                veff.dot(&dveff) / mag
+            };
+            (dveff * mag + veff * dmag) * (cd * qs) + veff * (mag * dcd * dcl * qs)
+        });
+        (f, df, cd)
+    }
+
     /// The header parasite drag (AVL's CDp) per unit V and ρ: along the
     /// freestream, with no moment (aero.f AERO adds it to the totals only).
     fn parasite_drag(&self) -> f64 {
@@ -339,13 +388,16 @@ impl VlmSystem {
         let center = self.rotation_center;
         let mut force = Vec3::zeros();
         let mut moment = Vec3::zeros();
+        let mut strip_force = vec![Vec3::zeros(); lattice.strips.len()];
         for i in 0..lattice.panel_count() {
             // AVL's NOLOAD: the surface is solved but left out of the totals.
-            if !lattice.strips[lattice.panels[i].strip].counts_loads {
+            let s = lattice.panels[i].strip;
+            if !lattice.strips[s].counts_loads {
                 continue;
             }
             let f = field.velocity[i].cross(&self.bound_vectors[i]) * field.gamma[i];
             force += f;
+            strip_force[s] += f;
             moment += (self.midpoints[i] - center).cross(&f);
         }
         let near_field_drag = force.dot(&inputs.freestream);
@@ -354,9 +406,16 @@ impl VlmSystem {
         for (s, strip) in lattice.strips.iter().enumerate() {
             let g = field.strip_gamma[s];
             let cl = 2.0 * g / strip.chord_m;
-            let cd = strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl);
+            let mut cd = strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl);
+            if let Some(v) = strip.cd_cl.filter(|_| strip.counts_loads) {
+                let (f, _, cdv) = self.cd_cl_force(&v, strip, strip_force[s], &inputs.coef, None);
+                force += f;
+                moment += (v.point_m - center).cross(&f);
+                profile_drag += f.dot(&inputs.freestream);
+                cd += cdv;
+            }
             let d = if strip.counts_loads {
-                Q * strip.area_m2 * cd
+                Q * strip.area_m2 * strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl)
             } else {
                 0.0
             };
@@ -508,8 +567,10 @@ impl VlmSystem {
         let mut force = Vec3::zeros();
         let mut dforce = Vec3::zeros();
         let mut dmoment = Vec3::zeros();
+        let mut strip_force = vec![(Vec3::zeros(), Vec3::zeros()); lattice.strips.len()];
         for i in 0..lattice.panel_count() {
-            if !lattice.strips[lattice.panels[i].strip].counts_loads {
+            let s = lattice.panels[i].strip;
+            if !lattice.strips[s].counts_loads {
                 continue;
             }
             let l = self.bound_vectors[i];
@@ -518,6 +579,8 @@ impl VlmSystem {
                 field.velocity[i].cross(&l) * d.gamma[i] + d.velocity[i].cross(&l) * field.gamma[i];
             force += f;
             dforce += df;
+            strip_force[s].0 += f;
+            strip_force[s].1 += df;
             dmoment += (self.midpoints[i] - center).cross(&df);
         }
         let near_field_drag = force.dot(&inputs.freestream);
@@ -525,6 +588,19 @@ impl VlmSystem {
         let mut profile = Vec3::zeros();
         let mut d_profile_drag = 0.0;
         for (s, strip) in lattice.strips.iter().enumerate() {
+            if let Some(v) = strip.cd_cl.filter(|_| strip.counts_loads) {
+                let (f, df, _) = self.cd_cl_force(
+                    &v,
+                    strip,
+                    strip_force[s].0,
+                    &inputs.coef,
+                    Some((strip_force[s].1, dcoef)),
+                );
+                profile += f;
+                dforce += df;
+                dmoment += (v.point_m - center).cross(&df);
+                d_profile_drag += df.dot(&inputs.freestream) + f.dot(&dv);
+            }
             let Some(polar) = strip.profile_polar.filter(|_| strip.counts_loads) else {
                 continue;
             };

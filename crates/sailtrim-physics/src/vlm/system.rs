@@ -149,14 +149,29 @@ fn influence_matrix(lattice: &Lattice, inv_beta: f64) -> Mat<f64> {
     let mut at = Mat::<f64>::zeros(n, n);
     let mut row = Row::new(n);
     for (i, p) in panels.iter().enumerate() {
+        let col = at.col_mut(i);
+        if let Some(strip) = kutta_free(lattice, i) {
+            // AVL's NOWAKE (asetup.f SETUP): this row is Σ_strip Γ = 0.
+            for (j, a) in col.iter_mut().enumerate() {
+                let k = j.wrapping_sub(strip.first_panel);
+                *a = if k < strip.panel_count { 1.0 } else { 0.0 };
+            }
+            continue;
+        }
         horseshoes.row(p.control_point, own[i], &mut row);
         let nrm = p.normal;
-        let col = at.col_mut(i);
         for (j, a) in col.iter_mut().enumerate() {
             *a = row.u[j] * nrm.x + row.v[j] * nrm.y + row.w[j] * nrm.z;
         }
     }
     at
+}
+
+/// The strip of panel `i` if `i` is the trailing-edge panel of a strip that
+/// sheds no wake: its equation is the strip's zero net circulation.
+fn kutta_free(lattice: &Lattice, i: usize) -> Option<&crate::geometry::mesh::Strip> {
+    let strip = &lattice.strips[lattice.panels[i].strip];
+    (!strip.sheds_wake && i + 1 == strip.first_panel + strip.panel_count).then_some(strip)
 }
 
 /// The component id of every panel.
@@ -264,7 +279,9 @@ fn unit_right_hand_sides(lattice: &Lattice, center: Vec3) -> Mat<f64> {
             lattice.control_normal(i, block - 1)
         };
         // AVL's NOALBE: such a surface's tangency ignores the freestream.
-        if k < 3 && !lattice.strips[panel.strip].sees_freestream {
+        if (k < 3 && !lattice.strips[panel.strip].sees_freestream)
+            || kutta_free(lattice, i).is_some()
+        {
             return 0.0;
         }
         -unit_velocity(k, panel.control_point, center).dot(&normal)

@@ -232,6 +232,8 @@ ISSUE12_CASES = {
     "m07_component.avl": (0.0, 4.0),
     "m08_claf_le.avl": (0.0, 4.0),
     "m09_flags.avl": (0.0, 4.0),
+    "m10_nowake.avl": (0.0, 4.0),
+    "m11_cdcl.avl": (0.0, 4.0, 12.0),
     "a1_glider.avl": (0.0, 3.0),
     "a2_flying_wing.avl": (0.0, 3.0),
     "a3_canard.avl": (0.0, 3.0),
