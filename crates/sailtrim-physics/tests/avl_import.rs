@@ -736,3 +736,39 @@ fn the_avl_reference_files_parse() {
         assert!(f.geometry.panel_count() > 0, "{}", path.display());
     }
 }
+
+// ---------------------------------------------------------------------------
+// Overlapping surfaces
+
+#[test]
+fn two_coincident_surfaces_are_refused_naming_both() {
+    use sailtrim_physics::geometry::GeometryLimits;
+    use sailtrim_physics::geometry::mesh::Lattice;
+    let one = "SURFACE\nWing\n4 1.0 8 1.0\nSECTION\n0 0 0 1 0\nSECTION\n0 4 0 1 0\n";
+    let copy = one.replace("Wing", "Copy");
+    let f = parse_ok(&format!("{}{one}{copy}", header(0)));
+    match Lattice::new(&f.geometry, &GeometryLimits::default()) {
+        Err(GeometryError::Overlap { at, other, reason }) => {
+            assert_eq!((at.surface, other.surface), (Some(0), Some(1)));
+            assert!(
+                reason.contains("\"Wing\"") && reason.contains("\"Copy\""),
+                "{reason}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+    // A surface lying on part of another (a shorter plate on the wing) too.
+    let part = "SURFACE\nPlate\n4 1.0 4 1.0\nSECTION\n0.2 1 0 0.5 0\nSECTION\n0.2 2 0 0.5 0\n";
+    let f = parse_ok(&format!("{}{one}{part}", header(0)));
+    assert!(matches!(
+        Lattice::new(&f.geometry, &GeometryLimits::default()),
+        Err(GeometryError::Overlap { .. })
+    ));
+    // AVL's intended geometries are accepted: a YDUPLICATE image, panels
+    // that touch along an edge, and a surface above another.
+    let mirrored = one.replace("4 1.0 8 1.0\n", "4 1.0 8 1.0\nYDUPLICATE\n0.0\n");
+    let next = "SURFACE\nOuter\n4 1.0 8 1.0\nYDUPLICATE\n0.0\nSECTION\n0 4 0 1 0\nSECTION\n0.2 6 0.3 0.6 0\n";
+    let above = "SURFACE\nTail\n4 1.0 8 1.0\nSECTION\n0 0 0.5 1 0\nSECTION\n0 4 0.5 1 0\n";
+    let f = parse_ok(&format!("{}{mirrored}{next}{above}", header(0)));
+    Lattice::new(&f.geometry, &GeometryLimits::default()).expect("no overlap");
+}

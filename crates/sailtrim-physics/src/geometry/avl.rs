@@ -365,9 +365,10 @@ pub fn parse_avl_with(
                     keyword: "BODY".into(),
                     message: format!(
                         "body \"{}\" is not modelled: AVL's slender-body source/doublet line (its \
-                         own forces and its velocities on the surfaces) is left out, so CL, Cm and \
-                         the neutral point differ from AVL's by the fuselage's share (on sailtrim's \
-                         test aircraft 0.1-1 % in CL_alpha and a few hundredths of the chord in x_np)",
+                         own forces and its velocities on the surfaces) is left out. On sailtrim's \
+                         three test aircraft AVL's bodies add 3-5 % to CL_alpha, change Cm_alpha by \
+                         1-37 % and move the neutral point forward by 0.02-0.12 of Cref; expect \
+                         differences of that order here",
                         name.text
                     ),
                 });
