@@ -208,11 +208,13 @@ impl Lattice {
             // Nose-up twist tilts the normal aft (towards +x), a camber
             // line rising aft tilts it forward: φ = atan(dz/dx) − twist.
             let phi = slope.atan() - twist;
-            let normal = seg.normal * phi.cos() - Vec3::x() * phi.sin();
+            let bound_a = le_a + Vec3::x() * (c_a * fb);
+            let bound_b = le_b + Vec3::x() * (c_b * fb);
+            let normal = panel_normal(seg.normal, phi, bound_b - bound_a);
             self.panels.push(Panel {
                 strip: strip_index,
-                bound_a: le_a + Vec3::x() * (c_a * fb),
-                bound_b: le_b + Vec3::x() * (c_b * fb),
+                bound_a,
+                bound_b,
                 control_point: le_c + Vec3::x() * (c_c * fc),
                 normal,
                 area_m2: (f1 - f0) * c_m * width,
@@ -242,6 +244,24 @@ impl Lattice {
             trefftz_control: [le_c.y, le_c.z],
             profile_polar: surface.profile_polar,
         });
+    }
+}
+
+/// Unit normal of a panel whose cambered, twisted chord line is tilted by
+/// `phi` (rising aft for φ > 0) from the chord plane of normal `plane_normal`,
+/// with bound vortex `bound`: AVL's ENCALC (amake.f) takes the normal ⊥ the
+/// tilted chord vector `EC = x̂·cos φ + n·sin φ` and the panel's own bound
+/// leg `EB`. On a tapered wing the bound legs away from the quarter chord
+/// are swept, and the normal of a cambered panel then leans spanwise
+/// (`n_y ∝ sin φ · EB_x`): only a sideways air velocity (sideslip, a yaw
+/// rate acting on surfaces ahead or behind the reference point) feels it.
+fn panel_normal(plane_normal: Vec3, phi: f64, bound: Vec3) -> Vec3 {
+    let chord = Vec3::x() * phi.cos() + plane_normal * phi.sin();
+    let n = unit_or_zero(chord.cross(&unit_or_zero(bound)));
+    if n == Vec3::zeros() {
+        plane_normal * phi.cos() - Vec3::x() * phi.sin()
+    } else {
+        n
     }
 }
 
