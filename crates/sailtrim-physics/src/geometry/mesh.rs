@@ -72,6 +72,9 @@ pub struct Strip {
     pub trefftz_b: [f64; 2],
     /// (y, z) of the control station, where the Trefftz-plane wash is sampled.
     pub trefftz_control: [f64; 2],
+    /// x of the trailing edge at edges `a` and `b`: where the trailing legs
+    /// leave the surface (AVL's `RLE1(1) + CHORD1`, `RLE2(1) + CHORD2`).
+    pub trailing_edge_x_m: [f64; 2],
     /// Profile polar of the surface.
     pub profile_polar: Option<ProfilePolar>,
 }
@@ -242,6 +245,7 @@ impl Lattice {
             trefftz_a: [le_a.y, le_a.z],
             trefftz_b: [le_b.y, le_b.z],
             trefftz_control: [le_c.y, le_c.z],
+            trailing_edge_x_m: [le_a.x + c_a, le_b.x + c_b],
             profile_polar: surface.profile_polar,
         });
     }

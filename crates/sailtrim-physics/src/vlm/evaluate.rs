@@ -5,6 +5,13 @@
 //! (q = ½), so coefficients follow by dividing by `q·S`. The near-field
 //! Kutta–Joukowski force gives lift, side force and moments; the drag is the
 //! Trefftz-plane induced drag plus the strip-wise profile drag.
+//!
+//! Optionally (AVL's `LTRFORCE`, see [`VlmSystem::with_trailing_leg_forces`])
+//! the near field also includes the Kutta–Joukowski force on the stretch of
+//! each trailing leg that lies over the surface, from its bound-vortex end to
+//! the trailing edge, in the freestream and rotation velocity alone (AVL
+//! 3.52 `aero.f`, SFFORC, the block after "Add h.v. forces from the parts of
+//! trailing legs which lie on the surface").
 
 use super::system::{BASE_UNITS, VlmSystem};
 use super::{Condition, VlmError};
@@ -125,6 +132,52 @@ impl VlmSystem {
     /// Loads at `condition` with all stability and control derivatives.
     pub fn evaluate_with_derivatives(&self, condition: &Condition) -> Result<AeroResult, VlmError> {
         self.run(condition, true)
+    }
+
+    /// Includes (`true`) or leaves out (`false`, the default) the forces on
+    /// the trailing legs over the surface, AVL's `LTRFORCE` switch. They act
+    /// only where the local air crosses the legs: in sideslip-free flight
+    /// without rates they are a side force of the two legs of each horseshoe
+    /// that nearly cancel; with a roll or yaw rate they change the lateral
+    /// rate derivatives (AVL 3.52 on `sail_reference.avl`: CY_p ×8.6,
+    /// Cn_p by 2 %). AVL 3.52 as optvl 2.5.0 runs it starts with the switch
+    /// off, and so does sailtrim; the lift, the Trefftz drag, Cm and the
+    /// circulation are the same either way.
+    pub fn with_trailing_leg_forces(mut self, on: bool) -> VlmSystem {
+        self.trailing_leg_forces = on;
+        self
+    }
+
+    /// Whether the loads include the trailing-leg forces.
+    pub fn trailing_leg_forces(&self) -> bool {
+        self.trailing_leg_forces
+    }
+
+    /// The force on the trailing legs of panel `i` over the surface and its
+    /// moment about the reference point, per unit ρ, for circulation `gamma`
+    /// in the freestream `free` with body rate `omega` (geometry axes). As
+    /// AVL's SFFORC: each leg runs along x from its bound-vortex end to the
+    /// strip's trailing edge there (the leg at `a` points upstream into `a`,
+    /// the one at `b` downstream), acts at its middle, and sees the
+    /// freestream and rotation only, not the induced velocity, which varies
+    /// along it.
+    fn leg_load(&self, i: usize, gamma: f64, free: Vec3, omega: Vec3) -> (Vec3, Vec3) {
+        let panel = &self.lattice.panels[i];
+        let te = self.lattice.strips[panel.strip].trailing_edge_x_m;
+        let center = self.rotation_center;
+        let mut force = Vec3::zeros();
+        let mut moment = Vec3::zeros();
+        for (end, te_x, length) in [
+            (panel.bound_a, te[0], panel.bound_a.x - te[0]),
+            (panel.bound_b, te[1], te[1] - panel.bound_b.x),
+        ] {
+            let at = Vec3::new(0.5 * (end.x + te_x), end.y, end.z);
+            let v = free - omega.cross(&(at - center));
+            let f = v.cross(&Vec3::new(length, 0.0, 0.0)) * gamma;
+            force += f;
+            moment += (at - center).cross(&f);
+        }
+        (force, moment)
     }
 
     /// Index of the control called `name`.
@@ -333,6 +386,14 @@ impl VlmSystem {
             force += f;
             moment += (self.midpoints[i] - center).cross(&f);
         }
+        if self.trailing_leg_forces {
+            let (free, omega) = rates(&inputs.coef);
+            for i in 0..lattice.panel_count() {
+                let (f, m) = self.leg_load(i, field.gamma[i], free, omega);
+                force += f;
+                moment += m;
+            }
+        }
         let near_field_drag = force.dot(&inputs.freestream);
         let mut strips = Vec::with_capacity(lattice.strips.len());
         let mut profile_drag = 0.0;
@@ -492,6 +553,19 @@ impl VlmSystem {
             dforce += df;
             dmoment += (self.midpoints[i] - center).cross(&df);
         }
+        if self.trailing_leg_forces {
+            // Bilinear in (Γ, velocity): d(Γ·v × g) = dΓ·v × g + Γ·dv × g.
+            let (free, omega) = rates(&inputs.coef);
+            let (dfree, domega) = rates(dcoef);
+            for i in 0..lattice.panel_count() {
+                let (f, _) = self.leg_load(i, field.gamma[i], free, omega);
+                let (df_g, dm_g) = self.leg_load(i, d.gamma[i], free, omega);
+                let (df_v, dm_v) = self.leg_load(i, field.gamma[i], dfree, domega);
+                force += f;
+                dforce += df_g + df_v;
+                dmoment += dm_g + dm_v;
+            }
+        }
         let near_field_drag = force.dot(&inputs.freestream);
         let d_near_field_drag = dforce.dot(&inputs.freestream) + force.dot(&dv);
         let mut profile = Vec3::zeros();
@@ -530,6 +604,14 @@ impl VlmSystem {
             Some((total, dv, dl)),
         )
     }
+}
+
+/// The freestream and body rate of a superposition vector (its base block).
+fn rates(coef: &[f64]) -> (Vec3, Vec3) {
+    (
+        Vec3::new(coef[0], coef[1], coef[2]),
+        Vec3::new(coef[3], coef[4], coef[5]),
+    )
 }
 
 impl Derivatives {

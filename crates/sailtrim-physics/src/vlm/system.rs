@@ -38,6 +38,9 @@ pub struct VlmSystem {
     pub(crate) bound_vectors: Vec<Vec3>,
     /// Trefftz-plane normal wash at strip `s` per unit circulation of strip `t`, `[s * S + t]`.
     pub(crate) trefftz: Vec<f64>,
+    /// Whether the loads include the forces on the trailing legs' stretch
+    /// over the surface (AVL's `LTRFORCE`; see `VlmSystem::with_trailing_leg_forces`).
+    pub(crate) trailing_leg_forces: bool,
 }
 
 /// Timings of the phases of [`VlmSystem::new`], for benches and logs.
@@ -108,6 +111,7 @@ impl VlmSystem {
                 midpoints,
                 bound_vectors,
                 trefftz,
+                trailing_leg_forces: false,
             },
             times,
         ))
