@@ -14,6 +14,7 @@
 use std::f64::consts::PI;
 
 use sailtrim_physics::Vec3;
+use sailtrim_physics::geometry::avl::parse_avl;
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::parametric::{ELEVATOR, ParametricSail, TailParams, WingParams};
 use sailtrim_physics::geometry::{
@@ -1686,7 +1687,7 @@ fn the_avl_sail_reference_is_reproduced() {
             0.02,
         );
         for (name, ours) in avl_form(d, &r, alpha.to_radians()) {
-            // β-derivatives differ between AVL versions (vlm-cases §5, README): not compared.
+            // β-derivatives: compared on AVL's own lattice (every_force_and_derivative_…).
             if name.ends_with("_beta") || name.starts_with("CD_") {
                 continue;
             }
@@ -1790,4 +1791,205 @@ fn the_avl_sail_reference_is_reproduced() {
         trimmed.span_efficiency.unwrap(),
         0.01,
     );
+}
+
+/// The committed AVL file `name` as sailtrim imports it: the lattice is AVL's
+/// own (same vortices and control points), so the numbers should agree to
+/// AVL's rounding, not to a discretisation tolerance.
+fn avl_file_system(name: &str) -> VlmSystem {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/avl")
+        .join(name);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let file = parse_avl(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+    VlmSystem::new(lattice(&file.geometry), file.mach).unwrap()
+}
+
+/// |ours − AVL| ≤ tol·max(|AVL|, 1e-5): what AVL gives as ±1e-12 for a
+/// quantity that is zero by symmetry counts as zero.
+#[track_caller]
+fn assert_avl(what: &str, ours: f64, avl: f64, tol: f64) {
+    let err = (ours - avl).abs() / avl.abs().max(1e-5);
+    assert!(
+        err <= tol,
+        "{what}: ours {ours:e}, AVL {avl:e}, relative difference {err:.2e} > {tol:e}"
+    );
+}
+
+#[test]
+fn every_force_and_derivative_of_the_avl_files_matches_avl_with_and_without_trailing_leg_forces() {
+    // reference.json: each run as AVL 3.52 (optvl) starts, LTRFORCE off, and
+    // the same run with LTRFORCE on under `trailing_leg_forces`. Rate
+    // derivatives are AVL's: stability-axis rates p' = p·b/2V, q' = q·c/2V,
+    // r' = r·b/2V acting on the stability-axis Cl', Cn'.
+    let avl = avl_reference();
+    let per_deg = PI / 180.0;
+    for (file, key) in [
+        ("rect_ar6.avl", "rect_ar6"),
+        ("sail_reference.avl", "sail_reference"),
+    ] {
+        let plain = avl_file_system(file);
+        for legs in [false, true] {
+            let s = plain.clone().with_trailing_leg_forces(legs);
+            assert_eq!(s.trailing_leg_forces(), legs);
+            let runs = avl
+                .pointer(&format!("/{key}/runs"))
+                .unwrap()
+                .as_array()
+                .unwrap();
+            for (k, run) in runs.iter().enumerate() {
+                let alpha = num(run, "/alpha_deg");
+                let elevator = run
+                    .pointer("/elevator_deg")
+                    .map_or(0.0, |_| num(run, "/elevator_deg"));
+                let want = if legs {
+                    &run["trailing_leg_forces"]
+                } else {
+                    run
+                };
+                let what = format!("{key} run {k} (α {alpha}°, δe {elevator}°, legs {legs})");
+                let c = Condition {
+                    alpha_rad: alpha.to_radians(),
+                    controls_rad: vec![elevator.to_radians(); s.lattice().controls.len()],
+                    ..Condition::default()
+                };
+                let r = s.evaluate_with_derivatives(&c).unwrap();
+                let f = r.coefficients();
+                for (name, ours) in [
+                    ("CL", f.cl),
+                    ("CY", f.cy),
+                    ("Cl", f.roll),
+                    ("Cm", f.pitch),
+                    ("Cn", f.yaw),
+                    ("CDi_trefftz", f.cdi),
+                    ("CDi_nearfield", f.cdi_near_field),
+                ] {
+                    let w = num(want, &format!("/forces/{name}"));
+                    assert_avl(&format!("{what} {name}"), ours, w, 1e-6);
+                }
+                let d = derivatives(&r);
+                // Our CY carries the side component of the Trefftz drag along
+                // V̂ (total = near field + V̂·(CDff − CDi)), AVL's the near
+                // field's: in sideslip they differ by (CDff − CDi)·∂V̂_y/∂β.
+                let drag_side = f.cdi - f.cdi_near_field;
+                for (name, ours) in avl_form(d, &r, alpha.to_radians()) {
+                    if name.starts_with("CD_") {
+                        continue;
+                    }
+                    let ours = if name == "CY_beta" {
+                        ours + drag_side
+                    } else {
+                        ours
+                    };
+                    let w = num(want, &format!("/stability_derivatives/{name}"));
+                    assert_avl(&format!("{what} {name}"), ours, w, 1e-6);
+                }
+                assert_avl(
+                    &format!("{what} CD_alpha"),
+                    d.alpha.coefficients.cdi_near_field,
+                    num(want, "/stability_derivatives/CD_alpha"),
+                    1e-6,
+                );
+                if let Some(e) = d.controls.first() {
+                    let e = &e.coefficients;
+                    let (cl_stab, cn_stab) = stability_axes(e.roll, e.yaw, alpha.to_radians());
+                    for (name, ours) in [
+                        ("CL", e.cl),
+                        ("CD", e.cdi_near_field),
+                        ("CY", e.cy),
+                        ("Cl", e.roll),
+                        ("Cm", e.pitch),
+                        ("Cn", e.yaw),
+                        ("Cl_stab", cl_stab),
+                        ("Cn_stab", cn_stab),
+                    ] {
+                        let w = num(
+                            want,
+                            &format!("/control_derivatives_per_deg/{name}_delevator"),
+                        );
+                        assert_avl(&format!("{what} {name}_delevator"), ours * per_deg, w, 1e-6);
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn trailing_leg_forces_change_only_the_lateral_loads_and_are_exact_derivatives() {
+    // The legs run along x: in the freestream alone their force is ⊥ x̂ and
+    // V̂, so lift, drag and pitch stay as they were; the circulation does not
+    // change at all. Their derivatives are exact: central differences agree.
+    let off = avl_file_system("sail_reference.avl");
+    let on = off.clone().with_trailing_leg_forces(true);
+    let c = Condition {
+        alpha_rad: 4f64.to_radians(),
+        beta_rad: 0.03,
+        roll_rate: 0.02,
+        pitch_rate: -0.01,
+        yaw_rate: 0.04,
+        controls_rad: vec![0.05],
+    };
+    let a = off
+        .evaluate(&Condition {
+            beta_rad: 0.0,
+            roll_rate: 0.0,
+            pitch_rate: 0.0,
+            yaw_rate: 0.0,
+            ..c.clone()
+        })
+        .unwrap();
+    let b = on
+        .evaluate(&Condition {
+            beta_rad: 0.0,
+            roll_rate: 0.0,
+            pitch_rate: 0.0,
+            yaw_rate: 0.0,
+            ..c.clone()
+        })
+        .unwrap();
+    for (x, y) in a.strips.iter().zip(&b.strips) {
+        assert_eq!(x.circulation_m, y.circulation_m);
+    }
+    let (ca, cb) = (a.coefficients(), b.coefficients());
+    for (name, x, y) in [
+        ("CL", ca.cl, cb.cl),
+        ("CD", ca.cd, cb.cd),
+        ("Cm", ca.pitch, cb.pitch),
+    ] {
+        assert_same(name, x, y, 1e-14, 1.0);
+    }
+    assert!(
+        (ca.cy - cb.cy).abs() > 1e-4,
+        "the legs' side force: {} vs {}",
+        ca.cy,
+        cb.cy
+    );
+
+    let r = on.evaluate_with_derivatives(&c).unwrap();
+    let d = derivatives(&r);
+    let h = 1e-6;
+    type Shift = fn(&mut Condition, f64);
+    let params: [(&str, &Sensitivity, Shift); 6] = [
+        ("α", &d.alpha, |c, x| c.alpha_rad += x),
+        ("β", &d.beta, |c, x| c.beta_rad += x),
+        ("p", &d.roll_rate, |c, x| c.roll_rate += x),
+        ("q", &d.pitch_rate, |c, x| c.pitch_rate += x),
+        ("r", &d.yaw_rate, |c, x| c.yaw_rate += x),
+        ("δe", &d.controls[0], |c, x| c.controls_rad[0] += x),
+    ];
+    for (name, exact, shift) in params {
+        let mut plus = c.clone();
+        shift(&mut plus, h);
+        let mut minus = c.clone();
+        shift(&mut minus, -h);
+        let (p, m) = (on.evaluate(&plus).unwrap(), on.evaluate(&minus).unwrap());
+        for ((n, e), ((_, cp), (_, cm))) in six(&exact.coefficients)
+            .into_iter()
+            .zip(six(p.coefficients()).into_iter().zip(six(m.coefficients())))
+        {
+            let fd = (cp - cm) / (2.0 * h);
+            assert_same(&format!("d{n}/d{name}"), e, fd, 1e-7, 1.0 + fd.abs());
+        }
+    }
 }

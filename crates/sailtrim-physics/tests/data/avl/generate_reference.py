@@ -8,7 +8,8 @@ Drela & Youngren's AVL).  Usage, from any directory:
     python3 crates/sailtrim-physics/tests/data/avl/generate_reference.py
 
 It reads `rect_ar6.avl` and `sail_reference.avl` next to this script and
-(re)writes `reference.json` next to it.  See README.md for the conventions.
+(re)writes `reference.json` and `sail_reference_alpha4.st` (AVL's ST
+stability-derivative listing) next to it.  See README.md for the conventions.
 """
 
 import datetime
@@ -26,6 +27,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 RECT = os.path.join(HERE, "rect_ar6.avl")
 SAIL = os.path.join(HERE, "sail_reference.avl")
 OUT = os.path.join(HERE, "reference.json")
+# AVL's ST listing of sail_reference.avl at alpha = 4 deg (DERMATS output).
+ST_SAIL = os.path.join(HERE, "sail_reference_alpha4.st")
 
 # Newton tolerance of AVL's EXEC (default 2e-5).  For alpha/beta/deflection
 # constraints the solve is linear and converges in one step; a tight value only
@@ -168,6 +171,50 @@ def mesh_info(s):
     return {"n_vortices": int(s.get_mesh_size()), "n_strips": int(s.get_num_strips())}
 
 
+def set_trailing_leg_forces(s, on):
+    """AVL's LTRFORCE switch: forces on the trailing legs' stretch over the
+    surface (aero.f, SFFORC).  optvl 2.5.0 keeps it in the PLOT_L common
+    block and starts with it off; the runs above use that default."""
+    s.set_avl_fort_arr("PLOT_L", "LTRFORCE", 1 if on else 0)
+
+
+def trailing_leg_record(path, **case):
+    """The same run with LTRFORCE on: forces and derivatives."""
+    s = solver(path)
+    set_trailing_leg_forces(s, True)
+    run(s, alpha=case["alpha_deg"], mach=case.get("mach", 0.0),
+        deflections={"elevator": case["elevator_deg"]} if "elevator_deg" in case else None)
+    rec = {"forces": forces(s), "stability_derivatives": stab_derivs(s)}
+    if s.get_control_names():
+        rec["control_derivatives_per_deg"] = control_derivs(s)
+    return rec
+
+
+def write_st_file(path, alpha, out):
+    """AVL's stability-derivative listing (the text its OPER command ST
+    writes: aoutput.f DERMATS) for the run at `alpha`, all controls at 0.
+    optvl does not expose DERMATS, but its library exports it: it is called
+    through ctypes in a child process whose standard output (Fortran unit 6)
+    is the file, so that Fortran's own buffering is flushed at its exit."""
+    import subprocess
+    code = (
+        "import ctypes, sys, optvl\n"
+        f"s = optvl.OVLSolver(geo_file={path!r})\n"
+        f"s.set_variable('alpha', {alpha!r}); s.set_variable('beta', 0.0)\n"
+        "for c in s.get_control_names(): s.set_control_deflection(c, 0.0)\n"
+        f"s.execute_run(tol={TOL!r})\n"
+        "sys.stdout.flush()\n"
+        "ctypes.CDLL(s.avl.__file__).dermats_(ctypes.byref(ctypes.c_int(6)))\n"
+    )
+    text = subprocess.run([sys.executable, "-c", code], cwd=os.path.dirname(out) or ".",
+                          check=True, capture_output=True, text=True).stdout
+    # The library prints a "mrftot: fileid = ..." trace before the listing.
+    lines = text.splitlines()
+    start = next(i for i, l in enumerate(lines) if l.strip() == "DERMATS")
+    with open(out, "w") as fh:
+        fh.write("\n".join(lines[start:]) + "\n")
+
+
 def full_record(s, **case):
     rec = dict(case)
     rec["forces"] = forces(s)
@@ -227,6 +274,7 @@ def main():
         "axes_defaults": {
             "LNASA_SA": bool(s0.get_avl_fort_arr("CASE_L", "LNASA_SA")),
             "LSA_RATES": bool(s0.get_avl_fort_arr("CASE_L", "LSA_RATES")),
+            "LTRFORCE": bool(s0.get_avl_fort_arr("PLOT_L", "LTRFORCE")),
         },
         "exec_tol": TOL,
     }
@@ -250,7 +298,9 @@ def main():
     for a in (0.0, 5.0):
         s = solver(RECT)
         run(s, alpha=a, mach=0.0)
-        rect["runs"].append(full_record(s, alpha_deg=a, beta_deg=0.0, mach=0.0))
+        rec = full_record(s, alpha_deg=a, beta_deg=0.0, mach=0.0)
+        rec["trailing_leg_forces"] = trailing_leg_record(RECT, alpha_deg=a, mach=0.0)
+        rect["runs"].append(rec)
     rect["mach_sweep"] = []
     for m in (0.0, 0.3, 0.5):
         s = solver(RECT)
@@ -278,7 +328,9 @@ def main():
     for a, de in ((0.0, 0.0), (4.0, 0.0), (8.0, 0.0), (4.0, 5.0)):
         s = solver(SAIL)
         run(s, alpha=a, mach=0.0, deflections={"elevator": de})
-        sail["runs"].append(full_record(s, alpha_deg=a, beta_deg=0.0, mach=0.0, elevator_deg=de))
+        rec = full_record(s, alpha_deg=a, beta_deg=0.0, mach=0.0, elevator_deg=de)
+        rec["trailing_leg_forces"] = trailing_leg_record(SAIL, alpha_deg=a, mach=0.0, elevator_deg=de)
+        sail["runs"].append(rec)
         if a == 4.0 and de == 0.0:
             sail["span_loading_wing_alpha4"] = strip_loading(s, "Wing")
             sail["span_loading_tail_alpha4"] = strip_loading(s, "Tail")
@@ -298,6 +350,8 @@ def main():
     }
     sail["checks"] = fd_checks(SAIL, 4.0, ctrl="elevator")
     ref["sail_reference"] = sail
+
+    write_st_file(SAIL, 4.0, ST_SAIL)
 
     with open(OUT, "w") as fh:
         json.dump(ref, fh, indent=1)

@@ -1,0 +1,55 @@
+DERMATS
+VERSION 1.0
+Vortex Lattice Output -- Total Forces
+sail_reference  sail wing (NACA 4412 camber) + separate tail
+     2      | # surfaces
+    56      | # strips
+   608      | # vortices
+  1.040000000000000E+01  1.300000000000000E+00  8.000000000000000E+00      | Sref, Cref, Bref
+  4.000000000000000E-01  0.000000000000000E+00  0.000000000000000E+00      | Xref, Yref, Zref
+Standard axis orientation,  X fwd, Z down         
+ -unnamed-                              
+  4.000000000000000E+00 -0.000000000000000E+00 -0.000000000000000E+00      | Alpha, pb/2V, p'b/2V
+  0.000000000000000E+00  0.000000000000000E+00      | Beta, qc/2V
+  0.000000000000000E+00 -0.000000000000000E+00 -0.000000000000000E+00      | Mach, rb/2V, r'b/2V
+  2.299764770745657E-02 -3.041248019131979E-01 -3.042085253855281E-01      | CXtot, Cltot, Cl'tot
+  8.635479902581931E-04 -1.414162967216773E-01      | CYtot, Cmtot
+ -6.275749923961401E-01 -1.182049722806121E-02  9.422970668685526E-03      | CZtot, Cntot, Cn'tot
+  6.276504860649535E-01      | CLtot
+  2.083579188605203E-02      | CDtot
+  0.000000000000000E+00  2.083579188605203E-02      | CDvis, CDind
+  6.291074665658637E-01  2.088225386531455E-02  0.000000000000000E+00  9.803379178018499E-01      | Trefftz Plane: CLff, CDff, CYff, e
+CONTROL
+     1
+  0.000000000000000E+00  elevator        
+DESIGN
+     0
+
+Stability-axis derivatives...
+alpha, beta
+  4.711579613289976E+00 -2.241906057655448E-02  | z' force CL  : CLa, CLb
+  1.044641821761959E-02 -5.996670950672198E-05  | y force CY   : CYa, CYb
+  3.072738816703454E-01 -1.536568171261989E-03  | x' force CD  : CDa, CDb
+ -2.299203404638121E+00  1.074553564819593E-02  | x' mom.  Cl' : Cla, Clb
+ -1.450111415512451E+00  4.539746335687305E-03  | y  mom.  Cm  : Cma, Cmb
+  1.409914289194400E-01 -6.981212020808183E-04  | z' mom.  Cn' : Cna, Cnb
+roll rate  p', pitch rate  q', yaw rate  r'
+  4.624836324127811E+00  9.614142208234144E+00 -1.213698904529444E+00  | z' force CL  : CLp, CLq, CLr
+  1.039070995124878E-02  7.813781435563756E-03 -1.679044395483716E-03  | y force CY   : CYp, CYq, CYr
+ -3.228300222801467E-01  3.048011231495383E-01 -3.791841855054705E-02  | x' force CD  : CDp, CDq, CDr
+ -2.697426866420867E+00 -4.624014335201531E+00  7.381554098758591E-01  | x' mom.  Cl' : Clp, Clq, Clr
+ -1.462356514656527E+00 -1.513782442597839E+01  2.582691973525292E-01  | y  mom.  Cm  : Cmp, Cmq, Cmr
+ -1.971994096966575E-01  1.365156161793774E-01 -2.439997476347364E-02  | z' mom.  Cn' : Cnp, Cnq, Cnr
+   1  | # control vars
+elevator        
+  1.037396258872359E-02  | z' force CL  : CLd*
+  1.468580828670607E-06  | y force CY   : CYd*
+  5.799501083343078E-04  | x force CD   : CDd*
+ -5.174427773801114E-03  | x' mom.  Cl' : Cld*
+ -2.987627522601891E-02  | y mom.  Cm   : Cmd*
+  2.884915941206366E-04  | z' mom.  Cn  : Cnd*
+  5.713716175500170E-04  | Trefftz drag : CDffd*
+  5.634272630111559E-03  | span eff.    : ed*
+   0  | # design vars
+  8.001088795886522E-01  | Neutral point  Xnp
+  5.087902866804743E-01  | Clb Cnr / Clr Cnb ( > 1 if spirally stable )
