@@ -650,6 +650,9 @@ impl AnalysisRequest {
                     yaw_alpha: d.Cn_alpha_per_rad,
                     yaw_beta: d.Cn_beta_per_rad,
                     yaw_de: d.Cn_elevator_per_rad,
+                    // The wire's moments are body axes until it exposes `axes`.
+                    axes: sailtrim_physics::equilibrium::DerivativeAxes::Body,
+                    ..DerivativeModel::default()
                 })
             }
         };

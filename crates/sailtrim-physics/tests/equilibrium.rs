@@ -7,12 +7,17 @@
 
 use sailtrim_physics::Vec3;
 use sailtrim_physics::atmosphere::{G0_MPS2, GravityModel};
+use sailtrim_physics::equilibrium::avl_st::{AvlStError, parse_avl_st};
 use sailtrim_physics::equilibrium::stability::{self, Stability};
 use sailtrim_physics::equilibrium::{
-    BalloonMass, BalloonSpec, ControlMode, DerivativeModel, Equilibrium, EquilibriumError, Problem,
-    SailAero, SailBody, SolverOptions, State, StopReason,
+    BalloonMass, BalloonSpec, ControlMode, DerivativeAxes, DerivativeModel, Equilibrium,
+    EquilibriumError, LatticeAero, Problem, SailAero, SailBody, SolverOptions, State, StopReason,
 };
+use sailtrim_physics::geometry::GeometryLimits;
+use sailtrim_physics::geometry::avl::parse_avl;
+use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::vector::Vec2;
+use sailtrim_physics::vlm::VlmSystem;
 
 // ---------------------------------------------------------------------------
 // Helpers
@@ -41,34 +46,23 @@ fn with_center_of_mass(mut p: Problem, cm: Vec3) -> Problem {
 /// - No profile, induced or elevator drag and no side force: the only
 ///   aerodynamic force is the lift, normal to the flow and to the span.
 /// - The tether point lies on the spanwise line through the CM (same
-///   chordwise x and normal z), `y_cm` from it; the reference span is
-///   `2·y_l` so that the stability analysis, which puts the derivative
-///   model's centre of lift at mid-span, uses the same `y_l` as the moments.
+///   chordwise x and normal z), `y_cm` from it.
 /// - Pitch: Cm = −0.5·α − 1.0·δe about the CM; the tether, pulling along the
 ///   span line through the CM, adds no moment about the span, so the
 ///   elevator trims Cm = 0 and CL = 0.2 + 5.5·α is the lift at the commanded α.
-/// - Roll and yaw: the model's force acts at the CM with the model's moment
-///   about the CM (physics.md §5), so "the lift acts at `y_l`" means
-///   M_cm = (r_lift − r_cm) × F_lift. In geometry axes G (x aft, y root→tip,
-///   z normal) r_lift − r_cm = (y_l − y_cm)·ŷ and F_lift = q·S·CL·(−sin α, 0,
-///   cos α), so M_cm = q·S·CL·(y_l − y_cm)·(cos α, 0, sin α). The model's
-///   moments are AVL body axes (x forward = −x_G, z = −z_G):
-///   M_G = q·S·(−Cl·b, Cm·c, −Cn·b). Hence
-///   Cl = CL·cos α·(y_cm − y_l)/b and Cn = CL·sin α·(y_cm − y_l)/b,
-///   exact at the commanded α (the constants Cl0, Cn0 below); Cl > 0 for a
-///   centre of lift above the CM. (Cn is the part of the lift's moment that
-///   lies along the body normal when α ≠ 0: the moment of a force at a
-///   point of the span is along the flow, not along the chord.)
+/// - Roll and yaw in stability axes (the model's default, AVL's and the
+///   thesis's eq 4.23), moments about the CM: "the lift acts at `y_l`" means
+///   M_cm = (r_lift − r_cm) × F_lift with r_lift − r_cm = (y_l − y_cm)·ŷ
+///   (geometry axes G: x aft, y root→tip, z normal) and F_lift along
+///   (−sin α, 0, cos α). That moment lies along stability x (the flow), so
+///   Cl' = CL·(y_cm − y_l)/b and Cn' = 0, exact at every α (Cl' > 0 for a
+///   centre of lift above the CM). The stability analysis and the solver's
+///   start read `y_l` back from these moments; the reference span `b` is
+///   `3·y_l`, so that half of it (what they used to take) would be wrong.
 fn two_d_problem(mass_kg: f64, y_cm: f64, y_l: f64, alpha_rad: f64, radius_m: f64) -> Problem {
     let (cl0, cl_alpha) = (0.2, 5.5);
-    let cl = cl0 + cl_alpha * alpha_rad;
-    let span = 2.0 * y_l;
-    let arm = (y_cm - y_l) / span * cl;
-    let (sa, ca) = alpha_rad.sin_cos();
-    // d/dα of CL·cos α and CL·sin α: the centre of lift stays at y_l to
-    // first order about the commanded α (the stability derivatives see it).
-    let roll_alpha = (y_cm - y_l) / span * (cl_alpha * ca - cl * sa);
-    let yaw_alpha = (y_cm - y_l) / span * (cl_alpha * sa + cl * ca);
+    let span = 3.0 * y_l;
+    let arm = (y_cm - y_l) / span;
     let (x, z) = (0.35, 0.02);
     Problem {
         sail: SailBody {
@@ -87,10 +81,8 @@ fn two_d_problem(mass_kg: f64, y_cm: f64, y_l: f64, alpha_rad: f64, radius_m: f6
             cl_alpha,
             pitch_alpha: -0.5,
             pitch_de: -1.0,
-            roll0: arm * ca - roll_alpha * alpha_rad,
-            roll_alpha,
-            yaw0: arm * sa - yaw_alpha * alpha_rad,
-            yaw_alpha,
+            roll0: arm * cl0,
+            roll_alpha: arm * cl_alpha,
             ..Default::default()
         }),
         balloon: BalloonSpec {
@@ -1030,4 +1022,378 @@ mod cable {
         let straight = solved(&reference_problem(ControlMode::LiftCoefficient(0.8)));
         assert!(guidance(&thin) < guidance(&straight));
     }
+}
+
+// ---------------------------------------------------------------------------
+// 8. The derivative model in AVL's conventions, from AVL's ST listing
+// ---------------------------------------------------------------------------
+
+/// AVL's ST listing of `sail_reference.avl` at α = 4°, β = δe = 0, written
+/// by AVL 3.52 (optvl; tests/data/avl/README.md), and the same run's numbers
+/// in `reference.json`.
+const SAIL_ST: &str = include_str!("data/avl/sail_reference_alpha4.st");
+const AVL_REFERENCE: &str = include_str!("data/avl/reference.json");
+const SAIL_AVL: &str = include_str!("data/avl/sail_reference.avl");
+
+/// The reference design's centre of mass and tether point on `sail_reference.avl`.
+const SAIL_CM: Vec3 = Vec3::new(0.462, 4.8, 0.0);
+
+fn avl_run(path: &str) -> f64 {
+    let v: serde_json::Value = serde_json::from_str(AVL_REFERENCE).unwrap();
+    v.pointer(&format!("/sail_reference/runs/1{path}"))
+        .and_then(serde_json::Value::as_f64)
+        .unwrap_or_else(|| panic!("reference.json: no {path}"))
+}
+
+/// The sail of `sail_reference.avl` on its own lattice (which reproduces
+/// AVL's numbers to 1e-8, tests/vlm.rs), as the equilibrium sees it.
+fn avl_sail_lattice() -> LatticeAero {
+    let file = parse_avl(SAIL_AVL).unwrap();
+    let lattice = Lattice::new(&file.geometry, &GeometryLimits::default()).unwrap();
+    LatticeAero {
+        system: std::sync::Arc::new(VlmSystem::new(lattice, 0.0).unwrap()),
+        elevator: Some(0),
+        fixed_controls_rad: vec![0.0],
+        center_of_mass_m: SAIL_CM,
+    }
+}
+
+fn avl_sail_model() -> DerivativeModel {
+    parse_avl_st(SAIL_ST)
+        .unwrap()
+        .derivative_model(Some("elevator"), SAIL_CM)
+        .unwrap()
+}
+
+#[test]
+fn avls_st_listing_parses_into_avls_numbers() {
+    let st = parse_avl_st(SAIL_ST).unwrap();
+    assert_eq!(st.controls.len(), 1);
+    assert_eq!(st.controls[0].name, "elevator");
+    assert_eq!(st.controls[0].deflection_deg, Some(0.0));
+    // The listing and reference.json are the same AVL run (α = 4°, δe = 0).
+    for (name, path) in [
+        ("Alpha", "/alpha_deg"),
+        ("CLtot", "/forces/CL"),
+        ("CYtot", "/forces/CY"),
+        ("Cl'tot", "/forces/Cl_stab"),
+        ("Cmtot", "/forces/Cm"),
+        ("Cn'tot", "/forces/Cn_stab"),
+        ("CDff", "/forces/CDi_trefftz"),
+        ("e", "/forces/e"),
+        ("CLa", "/stability_derivatives/CL_alpha"),
+        ("CYb", "/stability_derivatives/CY_beta"),
+        ("Cla", "/stability_derivatives/Cl_alpha"),
+        ("Cnb", "/stability_derivatives/Cn_beta"),
+        ("Cmq", "/stability_derivatives/Cm_q"),
+        ("Cnr", "/stability_derivatives/Cn_r"),
+        ("Xnp", "/stability_derivatives/x_np"),
+        ("CLd1", "/control_derivatives_per_deg/CL_delevator"),
+        ("Cld1", "/control_derivatives_per_deg/Cl_stab_delevator"),
+        ("Cmd1", "/control_derivatives_per_deg/Cm_delevator"),
+        ("Cnd1", "/control_derivatives_per_deg/Cn_stab_delevator"),
+    ] {
+        let (ours, avl) = (st.value(name).unwrap(), avl_run(path));
+        assert!(
+            (ours - avl).abs() <= 1e-15 * avl.abs().max(1.0),
+            "{name}: {ours} vs {avl}"
+        );
+    }
+
+    // The model reproduces AVL's totals at AVL's run: forces in stability
+    // axes, moments about Xref moved to the CM.
+    let m = avl_sail_model();
+    let a = 4f64.to_radians();
+    let l = m.loads(a, 0.0, 0.0);
+    assert!((l.cl - avl_run("/forces/CL")).abs() < 1e-12);
+    assert!((l.cd - avl_run("/forces/CDi_trefftz")).abs() < 1e-12);
+    assert!((l.cy - avl_run("/forces/CY")).abs() < 1e-12);
+    let (area, chord, span) = (10.4, 1.3, 8.0);
+    let (sa, ca) = a.sin_cos();
+    // AVL's body-axis totals (x forward, z down) in geometry axes (x aft, z up).
+    let force = Vec3::new(
+        -avl_run("/forces/CX"),
+        avl_run("/forces/CY"),
+        -avl_run("/forces/CZ"),
+    ) * area;
+    let moment_ref = Vec3::new(
+        -avl_run("/forces/Cl") * span,
+        avl_run("/forces/Cm") * chord,
+        -avl_run("/forces/Cn") * span,
+    ) * area;
+    // AVL's CX holds its near-field drag, the model's drag the Trefftz one:
+    // compare the force without its component along the flow.
+    let flow = Vec3::new(ca, 0.0, sa);
+    let across = |f: Vec3| f - flow * f.dot(&flow);
+    assert!(
+        (across(l.force_per_q_m2) - across(force)).norm() < 1e-10,
+        "{:?} vs {force:?}",
+        l.force_per_q_m2
+    );
+    let moment_cm = moment_ref + (Vec3::new(0.4, 0.0, 0.0) - SAIL_CM).cross(&l.force_per_q_m2);
+    assert!(
+        (l.moment_cm_per_q_m3 - moment_cm).norm() < 1e-9 * moment_cm.norm(),
+        "{:?} vs {moment_cm:?}",
+        l.moment_cm_per_q_m3
+    );
+}
+
+#[test]
+fn a_bad_st_listing_is_a_typed_error_with_its_line() {
+    let cut: String = SAIL_ST.lines().take(20).collect::<Vec<_>>().join("\n");
+    assert!(matches!(
+        parse_avl_st(&cut),
+        Err(AvlStError::Missing { .. })
+    ));
+    let garbled = SAIL_ST.replacen("4.711579613289976E+00", "4.71x", 1);
+    let e = parse_avl_st(&garbled).unwrap_err();
+    let line = SAIL_ST
+        .lines()
+        .position(|l| l.contains("CLa, CLb"))
+        .unwrap()
+        + 1;
+    assert_eq!(
+        e,
+        AvlStError::Malformed {
+            line,
+            reason: "\"4.71x\" is not a finite number".into()
+        }
+    );
+    assert!(e.to_string().starts_with(&format!("line {line}:")));
+    let short = SAIL_ST.replacen("| z' force CL  : CLa, CLb", "| z' force CL  : CLa", 1);
+    assert!(
+        matches!(parse_avl_st(&short), Err(AvlStError::Malformed { line: l, .. }) if l == line)
+    );
+    let geometric = SAIL_ST.replacen(
+        "Standard axis orientation,  X fwd, Z down",
+        "Geometric axis orientation,  X aft, Z up",
+        1,
+    );
+    assert!(matches!(
+        parse_avl_st(&geometric),
+        Err(AvlStError::Unsupported { .. })
+    ));
+    let st = parse_avl_st(SAIL_ST).unwrap();
+    assert!(matches!(
+        st.derivative_model(Some("rudder"), SAIL_CM),
+        Err(AvlStError::UnknownControl { .. })
+    ));
+    let no_sref = SAIL_ST.replacen("1.040000000000000E+01", "0.0", 1);
+    let st = parse_avl_st(&no_sref).unwrap();
+    assert!(matches!(
+        st.derivative_model(None, SAIL_CM),
+        Err(AvlStError::NotPositive { line: 8, .. })
+    ));
+}
+
+#[test]
+fn the_classic_st_layout_reads_the_same_numbers() {
+    // AVL's human-readable DERMATS layout (aoutput.f FORMATs 7010–8402:
+    // `name = value`, controls numbered `d1`), here with the listing's
+    // numbers rounded as AVL prints them (F11.6).
+    let text = "
+ ---------------------------------------------------------------
+ Vortex Lattice Output -- Total Forces
+ Configuration: sail_reference
+     # Surfaces =   2
+ Sref =  10.400       Cref =  1.3000       Bref =  8.0000
+ Xref = 0.40000       Yref =  0.0000       Zref =  0.0000
+ Standard axis orientation,  X fwd, Z down
+ Run case:  -unnamed-
+  Alpha =   4.00000     pb/2V =  -0.00000     p'b/2V =  -0.00000
+  Beta  =   0.00000     qc/2V =   0.00000
+  Mach  =     0.000     rb/2V =  -0.00000     r'b/2V =  -0.00000
+  CXtot =   0.02300     Cltot =  -0.30412     Cl'tot =  -0.30421
+  CYtot =   0.00086     Cmtot =  -0.14142
+  CZtot =  -0.62757     Cntot =  -0.01182     Cn'tot =   0.00942
+  CLtot =   0.62765
+  CDtot =   0.02084
+  CDvis =   0.00000     CDind = 0.0208358
+  Trefftz Plane: CLff =   0.62911   CDff = 0.0208823    CYff =   0.00000     e =    0.9803
+   elevator        =   0.00000
+ ---------------------------------------------------------------
+
+ Stability-axis derivatives...
+
+                             alpha                beta
+                  ----------------    ----------------
+ z' force CL |    CLa =   4.711580    CLb =  -0.022419
+ y  force CY |    CYa =   0.010446    CYb =  -0.000060
+ x' mom.  Cl'|    Cla =  -2.299203    Clb =   0.010746
+ y  mom.  Cm |    Cma =  -1.450111    Cmb =   0.004540
+ z' mom.  Cn'|    Cna =   0.140991    Cnb =  -0.000698
+
+                     roll rate  p'      pitch rate  q'        yaw rate  r'
+                  ----------------    ----------------    ----------------
+ z' force CL |    CLp =   4.624836    CLq =   9.614142    CLr =  -1.213699
+ y  force CY |    CYp =   0.010391    CYq =   0.007814    CYr =  -0.001679
+ x' mom.  Cl'|    Clp =  -2.697427    Clq =  -4.624014    Clr =   0.738155
+ y  mom.  Cm |    Cmp =  -1.462357    Cmq = -15.137824    Cmr =   0.258269
+ z' mom.  Cn'|    Cnp =  -0.197199    Cnq =   0.136516    Cnr =  -0.024400
+
+                  elevator     d1
+                  ----------------
+ z' force CL |   CLd1 =   0.010374
+ y  force CY |   CYd1 =   0.000001
+ x' mom.  Cl'|   Cld1 =  -0.005174
+ y  mom.  Cm |   Cmd1 =  -0.029876
+ z' mom.  Cn'|   Cnd1 =   0.000288
+ Trefftz drag| CDffd1 =   0.000571
+ span eff.   |    ed1 =   0.005634
+
+ Neutral point  Xnp =   0.800109
+
+ Clb Cnr / Clr Cnb  =   0.508790    (  > 1 if spirally stable )
+";
+    let classic = parse_avl_st(text).unwrap();
+    let exact = parse_avl_st(SAIL_ST).unwrap();
+    assert_eq!(classic.controls.len(), 1);
+    assert_eq!(classic.controls[0].name, "elevator");
+    assert_eq!(classic.controls[0].deflection_deg, Some(0.0));
+    for name in [
+        "Sref", "Xref", "Alpha", "CLtot", "Cl'tot", "Cn'tot", "CDff", "e", "CLa", "Cnb", "Cmq",
+        "CLd1", "Cnd1", "Xnp",
+    ] {
+        let (c, e) = (classic.value(name).unwrap(), exact.value(name).unwrap());
+        assert!(
+            (c - e).abs() <= 5e-5 * e.abs().max(1.0),
+            "{name}: {c} vs {e}"
+        );
+    }
+    // Cnb is the derivative, not the spiral ratio that repeats its name.
+    assert!((classic.value("Cnb").unwrap() + 0.000698).abs() < 1e-12);
+    let (m, n) = (
+        classic.derivative_model(None, SAIL_CM).unwrap(),
+        exact.derivative_model(None, SAIL_CM).unwrap(),
+    );
+    assert!((m.cl_alpha - n.cl_alpha).abs() < 1e-6 && (m.roll_de - n.roll_de).abs() < 1e-4);
+}
+
+/// Largest difference of the model's loads from the lattice's at (α, β, δe),
+/// relative to the size of each (force in m², moment in m³ about the CM).
+fn load_error(m: &DerivativeModel, lattice: &SailAero, a: f64, b: f64, de: f64) -> (f64, f64) {
+    let ours = m.loads(a, b, de);
+    let want = lattice.loads(a, b, de).unwrap();
+    (
+        (ours.force_per_q_m2 - want.force_per_q_m2).norm() / want.force_per_q_m2.norm(),
+        (ours.moment_cm_per_q_m3 - want.moment_cm_per_q_m3).norm() / want.moment_cm_per_q_m3.norm(),
+    )
+}
+
+#[test]
+fn avls_derivatives_in_stability_axes_give_the_lattices_loads_and_in_body_axes_do_not() {
+    let lattice = SailAero::Lattice(Box::new(avl_sail_lattice()));
+    let stab = avl_sail_model();
+    let body = DerivativeModel {
+        axes: DerivativeAxes::Body,
+        ..stab
+    };
+    let d = 1f64.to_radians();
+    let a0 = 4f64.to_radians();
+    // At AVL's run the stability-axes model is the lattice: the force to
+    // AVL's 1e-8; the moment about the CM to (CDff − CDi)·S·|r_ref − r_cm|,
+    // because the lattice moves its moments with its near-field force and
+    // the model with its own (Trefftz drag). Around the run the difference
+    // grows as the square of the step (the model is linear, the lattice not).
+    let (f, m) = load_error(&stab, &lattice, a0, 0.0, 0.0);
+    let (fb, mb) = load_error(&body, &lattice, a0, 0.0, 0.0);
+    println!(
+        "at the run: stability axes force {f:.1e} moment {m:.1e}; body axes force {fb:.1e} moment {mb:.1e}"
+    );
+    assert!(f < 1e-7 && m < 1e-3);
+    assert!(
+        mb > 10.0 * m,
+        "read as body axes, the roll and yaw moments are turned by α"
+    );
+    for (da, db, dde) in [
+        (1.0, 0.0, 0.0),
+        (-1.0, 0.0, 0.0),
+        (0.0, 1.0, 0.0),
+        (0.0, -1.0, 0.0),
+        (0.0, 0.0, 2.0),
+        (1.0, 1.0, -2.0),
+    ] {
+        let at = |m: &DerivativeModel, h: f64| {
+            load_error(m, &lattice, a0 + h * da * d, h * db * d, h * dde * d)
+        };
+        let ((f1, m1), (f2, m2)) = (at(&stab, 1.0), at(&stab, 0.5));
+        let (_, mb1) = at(&body, 1.0);
+        println!(
+            "step ({da}, {db}, {dde})°: force {f1:.2e} → {f2:.2e}, moment {m1:.2e} → {m2:.2e} at half the step; body axes moment {mb1:.2e}"
+        );
+        assert!(f1 < 2e-3 && m1 < 5e-3);
+        // The model's drag is cd0 + k·CL² + cd_de2·δe² (physics.md §9): it
+        // has no term linear in δe, where AVL has CDffd ≠ 2k·CL·CLd (the
+        // tail's own induced drag); in δe the force differs to first order.
+        if dde == 0.0 {
+            assert!(f2 < 0.3 * f1 + 1e-7, "the force error is not second order");
+        }
+        assert!(mb1 > 3.0 * m1);
+    }
+}
+
+/// The reference design's body, balloon and wind with `aero` and α = 4°,
+/// the attitude AVL's listing is for.
+fn avl_sail_problem(aero: SailAero) -> Problem {
+    let mut p = reference_problem(ControlMode::Alpha(4f64.to_radians()));
+    p.sail.center_of_mass_m = SAIL_CM;
+    p.aero = aero;
+    p
+}
+
+#[test]
+fn avls_derivatives_in_stability_axes_give_the_lattices_equilibrium_and_its_centre_of_lift() {
+    // Independent equilibria: the same sail, tether, balloon and wind, once
+    // with the lattice, once with AVL's stability derivatives of that sail
+    // (its ST listing) in the model's stability axes, and once with those
+    // numbers read as body axes (the model's only convention before).
+    let lattice = avl_sail_problem(SailAero::Lattice(Box::new(avl_sail_lattice())));
+    let stab = avl_sail_problem(SailAero::Derivatives(avl_sail_model()));
+    let body = avl_sail_problem(SailAero::Derivatives(DerivativeModel {
+        axes: DerivativeAxes::Body,
+        ..avl_sail_model()
+    }));
+    let (e_l, st_l) = stability_of(&lattice);
+    let (e_s, st_s) = stability_of(&stab);
+    let (e_b, _) = stability_of(&body);
+    let theta = |e: &Equilibrium| e.state.theta_rad[0];
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    println!(
+        "θx: lattice {:.5}°, stability axes {:.5}° ({:.2e}), body axes {:.5}° ({:.2e}); β {:.3}° ",
+        theta(&e_l).to_degrees(),
+        theta(&e_s).to_degrees(),
+        rel(theta(&e_s), theta(&e_l)),
+        theta(&e_b).to_degrees(),
+        rel(theta(&e_b), theta(&e_l)),
+        e_l.state.beta_rad.to_degrees()
+    );
+    // What is left is the linearisation: the trim has δe ≈ −4.7° and β ≈ 0.5°
+    // where the listing is for δe = β = 0.
+    assert!(rel(theta(&e_s), theta(&e_l)) < 1e-3);
+    assert!(rel(theta(&e_b), theta(&e_l)) > 5.0 * rel(theta(&e_s), theta(&e_l)));
+    for (what, a, b) in [
+        ("guidance", guidance_n(&e_s.state), guidance_n(&e_l.state)),
+        (
+            "tension",
+            e_s.state.tension_on_balloon_n.norm(),
+            e_l.state.tension_on_balloon_n.norm(),
+        ),
+        ("elevator", e_s.state.elevator_rad, e_l.state.elevator_rad),
+    ] {
+        println!("{what}: model {a:.6} lattice {b:.6}");
+        assert!(rel(a, b) < 2e-3, "{what}: {a} vs {b}");
+    }
+
+    // The centre of lift: the model's own roll and yaw moments put it where
+    // the lattice's strip loads do, not at half the reference span.
+    println!(
+        "lift arm: lattice {:.4} m, model {:.4} m, half span {:.1} m; start {:.4} m",
+        st_l.lift_arm_m,
+        st_s.lift_arm_m,
+        0.5 * 8.0,
+        stab.planform_lift_arm_m()
+    );
+    assert!(rel(st_s.lift_arm_m, st_l.lift_arm_m) < 2e-3);
+    assert!(rel(0.5 * 8.0, st_l.lift_arm_m) > 10.0 * rel(st_s.lift_arm_m, st_l.lift_arm_m));
+    assert!(rel(stab.planform_lift_arm_m(), st_l.lift_arm_m) < 0.02);
 }

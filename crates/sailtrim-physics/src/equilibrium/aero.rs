@@ -1,6 +1,8 @@
 //! The sail's aerodynamics as the equilibrium sees them: loads in geometry
 //! axes per unit dynamic pressure at an (α, β, δe), about the centre of mass,
-//! from the vortex lattice or from a caller's table of derivatives.
+//! from the vortex lattice or from a caller's table of derivatives (in
+//! AVL's stability axes by default, as its `ST` listing gives them: see
+//! [`super::avl_st`]).
 //!
 //! α and β are those of the lattice (AVL's conventions, geometry axes): α > 0
 //! gives positive lift along the wing normal +z for a positively cambered
@@ -27,24 +29,64 @@ pub struct AeroLoads {
     pub max_section_cl: f64,
 }
 
+/// The axes a [`DerivativeModel`]'s drag and its roll and yaw moments are
+/// given in. Lift is along `(−sin α, 0, cos α)` (geometry axes) and the side
+/// force along +y in both.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DerivativeAxes {
+    /// Stability axes, as AVL's stability-derivative output (`ST`: CLa, Cl'…,
+    /// Cn'…) and the thesis's eq 4.23: x along the flow's projection on the
+    /// sail's plane of symmetry, z down. Drag acts along stability x (aft,
+    /// `(cos α, 0, sin α)` in geometry axes) and the side force is the whole
+    /// y-force; Cl and Cn are Cl' and Cn', turned into body axes at each α
+    /// (`Cl = Cl'·cos α − Cn'·sin α`, `Cn = Cl'·sin α + Cn'·cos α`).
+    #[default]
+    Stability,
+    /// Body axes (AVL's: x forward along the chord, y right, z down) for the
+    /// roll and yaw moments; the drag acts along the flow and CY is the whole
+    /// y-force (the side term makes up what the drag adds along y).
+    Body,
+}
+
 /// A caller's aerodynamic model: thesis eqs 4.19–4.26 with the elevator
-/// drag even in δe (§9). Coefficients follow the VLM's conventions (CL
-/// normal to the flow in the x–z plane, CD along it, CY along +y; Cl, Cm, Cn
-/// body axes x forward, z down) with moments **about the centre of mass**.
-/// Angles in radians.
+/// drag even in δe (§9), plus the side-force and lift terms a one-sided sail
+/// has (`cy0`, `cy_alpha`, `cl_beta`, as AVL's ST output gives them):
+///
+/// ```text
+/// CL = cl0 + cl_alpha·α + cl_beta·β + cl_de·δe
+/// CD = cd0 + k·CL² + cd_de2·δe²
+/// CY = cy0 + cy_alpha·α + cy_beta·β + cy_de·δe
+/// Cl = roll0 + roll_alpha·α + roll_beta·β + roll_de·δe     (Cm, Cn alike)
+/// ```
+///
+/// Coefficients per radian, normalised by `q·S`, `q·S·b` (roll, yaw) and
+/// `q·S·c` (pitch), signs as AVL's (Cl > 0 right wing down, Cm > 0 nose up,
+/// Cn > 0 nose right), in the [`axes`](DerivativeModel::axes) chosen. The
+/// moments are about `moment_reference_m` and the loads move them to
+/// `center_of_mass_m` with the model's force; both zero (the default) means
+/// moments about the centre of mass. Points in geometry axes, m.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DerivativeModel {
     pub area_m2: f64,
     pub chord_m: f64,
     pub span_m: f64,
+    /// Axes of the drag and of the roll and yaw moments; stability by default.
+    pub axes: DerivativeAxes,
+    /// Point the moments are about (AVL's Xref, Yref, Zref), m.
+    pub moment_reference_m: Vec3,
+    /// The sail's centre of mass, m: where the loads are reported.
+    pub center_of_mass_m: Vec3,
     pub cl0: f64,
     pub cl_alpha: f64,
+    pub cl_beta: f64,
     pub cl_de: f64,
     pub cd0: f64,
     /// Induced-drag factor: CD ∋ k·CL².
     pub k: f64,
     /// Elevator drag: CD ∋ cd_de2·δe².
     pub cd_de2: f64,
+    pub cy0: f64,
+    pub cy_alpha: f64,
     pub cy_beta: f64,
     pub cy_de: f64,
     pub roll0: f64,
@@ -166,26 +208,44 @@ impl LatticeAero {
 }
 
 impl DerivativeModel {
-    fn loads(&self, a: f64, b: f64, de: f64) -> AeroLoads {
-        let cl = self.cl0 + self.cl_alpha * a + self.cl_de * de;
+    /// Loads at (α, β, δe), moments about the centre of mass.
+    pub fn loads(&self, a: f64, b: f64, de: f64) -> AeroLoads {
+        let cl = self.cl0 + self.cl_alpha * a + self.cl_beta * b + self.cl_de * de;
         let cd = self.cd0 + self.k * cl * cl + self.cd_de2 * de * de;
-        let cy = self.cy_beta * b + self.cy_de * de;
+        let cy = self.cy0 + self.cy_alpha * a + self.cy_beta * b + self.cy_de * de;
         let roll = self.roll0 + self.roll_alpha * a + self.roll_beta * b + self.roll_de * de;
         let pitch = self.pitch0 + self.pitch_alpha * a + self.pitch_beta * b + self.pitch_de * de;
         let yaw = self.yaw0 + self.yaw_alpha * a + self.yaw_beta * b + self.yaw_de * de;
         let (sa, ca) = a.sin_cos();
-        let (sb, cb) = b.sin_cos();
-        let v = Vec3::new(ca * cb, -sb, sa * cb);
         let lift = Vec3::new(-sa, 0.0, ca);
-        // CY is the whole y-force: the side term makes up what drag adds along y.
-        let side = cy + cd * sb;
+        let (force, roll_body, yaw_body) = match self.axes {
+            DerivativeAxes::Stability => {
+                // Drag along stability x (aft), moments turned from the
+                // stability axes into the body axes at this α.
+                let drag = Vec3::new(ca, 0.0, sa);
+                (
+                    lift * cl + drag * cd + Vec3::y() * cy,
+                    roll * ca - yaw * sa,
+                    roll * sa + yaw * ca,
+                )
+            }
+            DerivativeAxes::Body => {
+                let (sb, cb) = b.sin_cos();
+                let v = Vec3::new(ca * cb, -sb, sa * cb);
+                // CY is the whole y-force: the side term makes up what drag adds along y.
+                let side = cy + cd * sb;
+                (lift * cl + v * cd + Vec3::y() * side, roll, yaw)
+            }
+        };
         let s = self.area_m2;
-        let force = (lift * cl + v * cd + Vec3::y() * side) * s;
+        let force = force * s;
+        // AVL's body axes (x forward, z down) to geometry axes (x aft, z up).
         let moment = Vec3::new(
-            -roll * self.span_m,
+            -roll_body * self.span_m,
             pitch * self.chord_m,
-            -yaw * self.span_m,
-        ) * s;
+            -yaw_body * self.span_m,
+        ) * s
+            + (self.moment_reference_m - self.center_of_mass_m).cross(&force);
         AeroLoads {
             force_per_q_m2: force,
             moment_cm_per_q_m3: moment,
@@ -195,4 +255,35 @@ impl DerivativeModel {
             max_section_cl: cl,
         }
     }
+
+    /// Spanwise offset (m, geometry y) from the centre of mass of the line
+    /// of action of the force's part across the span (its x and z
+    /// components) at (α, β, δe): the spanwise centre of pressure that the
+    /// model's own roll and yaw moments imply. A force `F⊥ = (Fx, 0, Fz)`
+    /// through `y·ŷ` has the moment `y·(Fz, 0, −Fx)` about the centre of
+    /// mass's spanwise line; `None` without such a force.
+    pub fn centre_of_pressure_offset_m(&self, a: f64, b: f64, de: f64) -> Option<f64> {
+        let l = self.loads(a, b, de);
+        spanwise_arm(l.force_per_q_m2, l.moment_cm_per_q_m3)
+    }
+
+    /// As [`centre_of_pressure_offset_m`](Self::centre_of_pressure_offset_m)
+    /// for the lift that α adds: the change of the loads from α = 0 to
+    /// 0.1 rad at β = δe = 0, independent of the model's zero-lift terms
+    /// (and, for a linear model in stability axes, of α). `None` when α adds
+    /// no force across the span.
+    pub fn lift_increment_offset_m(&self) -> Option<f64> {
+        let (l0, l1) = (self.loads(0.0, 0.0, 0.0), self.loads(0.1, 0.0, 0.0));
+        spanwise_arm(
+            l1.force_per_q_m2 - l0.force_per_q_m2,
+            l1.moment_cm_per_q_m3 - l0.moment_cm_per_q_m3,
+        )
+    }
+}
+
+/// Spanwise arm `y` from the point about which the force `f` has the moment
+/// `m`: the least-squares `y` of `m ≈ y·ŷ × f⊥` with `f⊥ = (fx, 0, fz)`.
+fn spanwise_arm(f: Vec3, m: Vec3) -> Option<f64> {
+    let across = f.x * f.x + f.z * f.z;
+    (across > 1e-300 && across.is_finite()).then(|| (m.x * f.z - m.z * f.x) / across)
 }

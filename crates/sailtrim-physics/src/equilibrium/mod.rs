@@ -11,12 +11,13 @@
 //! caller's derivatives.
 
 mod aero;
+pub mod avl_st;
 mod newton;
 pub mod optimum;
 pub mod stability;
 mod state;
 
-pub use aero::{AeroLoads, DerivativeModel, LatticeAero, SailAero};
+pub use aero::{AeroLoads, DerivativeAxes, DerivativeModel, LatticeAero, SailAero};
 pub use newton::{SolverOptions, SolverReport, StopReason};
 pub use state::{State, UNKNOWNS};
 
@@ -274,7 +275,9 @@ impl Problem {
 
     /// Spanwise distance from the tether point to the planform's centre of
     /// area, m: the centre of lift of the closed forms and the solver's start.
-    /// The derivative model has no planform: half its reference span.
+    /// The derivative model has no planform: the line of action of the lift
+    /// that α adds, from its own roll and yaw moments (half its reference
+    /// span if α adds no lift).
     pub fn planform_lift_arm_m(&self) -> f64 {
         let y_t = self.sail.tether_point_m.y;
         match self.aero.lattice() {
@@ -287,7 +290,14 @@ impl Problem {
                 });
                 moment / area
             }
-            None => 0.5 * self.aero.reference().2,
+            None => match &self.aero {
+                SailAero::Derivatives(d) => {
+                    d.lift_increment_offset_m().map_or(0.5 * d.span_m, |y| {
+                        (self.sail.center_of_mass_m.y + y - y_t).abs()
+                    })
+                }
+                SailAero::Lattice(_) => 0.5 * self.aero.reference().2,
+            },
         }
     }
 

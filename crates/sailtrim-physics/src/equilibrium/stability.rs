@@ -162,8 +162,9 @@ fn neutral_point(
 }
 
 /// Spanwise distance from the tether point to the centre of lift, m: from
-/// the strip loads of the lattice at the trim, or the mid-span of the
-/// derivative model's reference span.
+/// the strip loads of the lattice at the trim, or the line of action that
+/// the derivative model's own roll and yaw moments give its force at the
+/// trim (mid-span of its reference span if it has no force across the span).
 fn centre_of_lift_arm(problem: &Problem, eq: &Equilibrium) -> Result<f64, EquilibriumError> {
     let y_t = problem.sail.tether_point_m.y;
     match &problem.aero {
@@ -183,7 +184,14 @@ fn centre_of_lift_arm(problem: &Problem, eq: &Equilibrium) -> Result<f64, Equili
                 0.5 * problem.aero.reference().2
             })
         }
-        super::SailAero::Derivatives(d) => Ok(0.5 * d.span_m),
+        super::SailAero::Derivatives(d) => {
+            let s = &eq.state;
+            let y_cm = problem.sail.center_of_mass_m.y;
+            Ok(
+                d.centre_of_pressure_offset_m(s.alpha_rad, s.beta_rad, s.elevator_rad)
+                    .map_or(0.5 * d.span_m, |y| (y_cm + y - y_t).abs()),
+            )
+        }
     }
 }
 
