@@ -117,6 +117,9 @@ pub struct LatticeAero {
 }
 
 /// Which aerodynamics the equilibrium uses.
+// One per problem and copied rarely: boxing the derivatives would only
+// change every caller that builds one.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum SailAero {
     Lattice(Box<LatticeAero>),
