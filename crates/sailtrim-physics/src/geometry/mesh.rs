@@ -82,6 +82,9 @@ pub struct Strip {
     pub trefftz_b: [f64; 2],
     /// (y, z) of the control station, where the Trefftz-plane wash is sampled.
     pub trefftz_control: [f64; 2],
+    /// x of the trailing edge at edges `a` and `b`: where the trailing legs
+    /// leave the surface (AVL's `RLE1(1) + CHORD1`, `RLE2(1) + CHORD2`).
+    pub trailing_edge_x_m: [f64; 2],
     /// Profile polar of the surface.
     pub profile_polar: Option<ProfilePolar>,
     /// AVL's section CD(CL) polar interpolated to this strip, with AVL's
@@ -267,17 +270,12 @@ impl Lattice {
         } in &chord_stations
         {
             let slope = Camber::blended_slope(&seg.a.camber, &seg.b.camber, chords, tc, fc);
+            // Nose-up twist tilts the normal aft (towards +x), a camber
+            // line rising aft tilts it forward: φ = atan(dz/dx) − twist.
+            let phi = slope.atan() - twist;
             let bound_a = le_a + Vec3::x() * (c_a * fb);
             let bound_b = le_b + Vec3::x() * (c_b * fb);
-            // AVL's ENCALC (amake.f): the chord direction, turned by
-            // ang = incidence − atan(camber slope) about the strip's
-            // spanwise axis, crossed with the panel's own bound vortex. Nose-up
-            // twist tilts the normal aft, a camber line rising aft tilts it
-            // forward; on a swept bound vortex the normal leans with it.
-            let ang = twist - slope.atan();
-            let (sin, cos) = ang.sin_cos();
-            let chordwise = Vec3::x() * cos - seg.normal * sin;
-            let normal = unit_or_zero(chordwise.cross(&unit_or_zero(bound_b - bound_a)));
+            let normal = panel_normal(seg.normal, phi, bound_b - bound_a);
             self.panels.push(Panel {
                 strip: strip_index,
                 bound_a,
@@ -312,6 +310,7 @@ impl Lattice {
             trefftz_a: [le_a.y, le_a.z],
             trefftz_b: [le_b.y, le_b.z],
             trefftz_control: [le_c.y, le_c.z],
+            trailing_edge_x_m: [le_a.x + c_a, le_b.x + c_b],
             profile_polar: surface.profile_polar,
             cd_cl: seg.cd_cl(tc).map(|polar| StripCdCl {
                 polar,
@@ -328,6 +327,24 @@ impl Lattice {
 /// Component numbers of surfaces without one start here, far above any
 /// that a file gives.
 const OWN_COMPONENT: usize = 1 << 40;
+
+/// Unit normal of a panel whose cambered, twisted chord line is tilted by
+/// `phi` (rising aft for φ > 0) from the chord plane of normal `plane_normal`,
+/// with bound vortex `bound`: AVL's ENCALC (amake.f) takes the normal ⊥ the
+/// tilted chord vector `EC = x̂·cos φ + n·sin φ` and the panel's own bound
+/// leg `EB`. On a tapered wing the bound legs away from the quarter chord
+/// are swept, and the normal of a cambered panel then leans spanwise
+/// (`n_y ∝ sin φ · EB_x`): only a sideways air velocity (sideslip, a yaw
+/// rate acting on surfaces ahead or behind the reference point) feels it.
+fn panel_normal(plane_normal: Vec3, phi: f64, bound: Vec3) -> Vec3 {
+    let chord = Vec3::x() * phi.cos() + plane_normal * phi.sin();
+    let n = unit_or_zero(chord.cross(&unit_or_zero(bound)));
+    if n == Vec3::zeros() {
+        plane_normal * phi.cos() - Vec3::x() * phi.sin()
+    } else {
+        n
+    }
+}
 
 /// The part of a surface between two consecutive sections.
 struct Segment<'a> {
