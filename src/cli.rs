@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand};
 
 use sailtrim_physics::geometry::GeometryLimits;
+use sailtrim_physics::geometry::avl::{AvlError, parse_avl_with};
 
 use crate::reference;
 use crate::run;
@@ -127,7 +128,7 @@ pub enum ExampleKind {
 pub struct VlmArgs {
     /// JSON request file (`-` for standard input); absent: the reference sail.
     pub file: Option<String>,
-    /// An AVL geometry file instead of a JSON request.
+    /// An AVL geometry file instead of a JSON request; its AFILE airfoil files are read relative to its folder.
     #[arg(long, conflicts_with = "file")]
     pub avl: Option<PathBuf>,
     /// Angle of attack, degrees (overrides the request's).
@@ -162,6 +163,15 @@ pub enum CliError {
     Failure(Box<Failure>),
     #[error("cannot read {path}: {source}")]
     Read {
+        path: String,
+        source: std::io::Error,
+    },
+    /// An airfoil file that an AVL file's AFILE line names and that cannot be read.
+    #[error("{avl}: line {line}: AFILE \"{file}\": cannot read {path}: {source}")]
+    Airfoil {
+        avl: String,
+        line: usize,
+        file: String,
         path: String,
         source: std::io::Error,
     },
@@ -241,6 +251,56 @@ fn read_text(path: &str) -> Result<String, CliError> {
     Ok(text)
 }
 
+/// The geometry of the AVL file at `path`, with the text of every airfoil
+/// file its AFILE lines name. A relative name is taken relative to the
+/// `.avl` file's folder: AVL opens it relative to its working directory,
+/// which is that folder when AVL is run there, as its samples are; an
+/// absolute name is used as it is. A file that cannot be read is an error
+/// naming the AFILE line, the name and the path tried.
+fn avl_geometry(path: &std::path::Path) -> Result<Geometry, CliError> {
+    use std::cell::RefCell;
+    use std::collections::BTreeMap;
+
+    let shown = path.display().to_string();
+    let text = read_text(&shown)?;
+    let folder = path.parent().unwrap_or(std::path::Path::new(""));
+    let airfoils: RefCell<BTreeMap<String, String>> = RefCell::default();
+    let unreadable: RefCell<BTreeMap<String, (String, std::io::Error)>> = RefCell::default();
+    let read = |name: &str| {
+        let file = folder.join(name);
+        match std::fs::read_to_string(&file) {
+            Ok(t) => {
+                airfoils.borrow_mut().insert(name.to_string(), t.clone());
+                Some(t)
+            }
+            Err(e) => {
+                unreadable
+                    .borrow_mut()
+                    .insert(name.to_string(), (file.display().to_string(), e));
+                None
+            }
+        }
+    };
+    // Other errors are the request's to report (with their line), once the
+    // geometry is converted.
+    if let Err(AvlError::MissingAirfoil { line, file }) = parse_avl_with(&text, &read)
+        && let Some((tried, source)) = unreadable.borrow_mut().remove(&file)
+    {
+        return Err(CliError::Airfoil {
+            avl: shown,
+            line,
+            file,
+            path: tried,
+            source,
+        });
+    }
+    Ok(Geometry {
+        avl: Some(text),
+        airfoils: airfoils.into_inner(),
+        ..Geometry::default()
+    })
+}
+
 fn to_json<T: serde::Serialize>(value: &T) -> String {
     // Serialising our own plain structs of finite numbers cannot fail.
     serde_json::to_string_pretty(value).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
@@ -305,12 +365,8 @@ fn analysis_request(file: Option<String>) -> Result<AnalysisRequest, CliError> {
 
 fn vlm(args: VlmArgs) -> Result<String, CliError> {
     let mut request = if let Some(path) = &args.avl {
-        let path = path.display().to_string();
         VlmRequest {
-            geometry: Geometry {
-                avl: Some(read_text(&path)?),
-                ..Geometry::default()
-            },
+            geometry: avl_geometry(path)?,
             condition: Default::default(),
             trim: None,
         }

@@ -62,7 +62,8 @@ pub fn analysis(
     converted.options.solver.deadline = deadline.map(|d| d.at);
     let a = analysis::analyze(&converted.problem, &converted.options)
         .map_err(|e| Failure::analysis(e, request, deadline.map(|d| d.seconds)))?;
-    let response = checked(AnalysisResponse::from(&a))?;
+    let mut response = checked(AnalysisResponse::from(&a))?;
+    response.warnings = converted.warnings;
     Ok((response, a))
 }
 
@@ -97,7 +98,7 @@ pub fn aero(
     past(deadline)?;
     let a = vlm::analyze(&system, &p.condition, p.trim)
         .map_err(|e| Failure::from(vlm_error(&e, p.trim.is_some())))?;
-    checked(VlmResponse::new(&system, &a, request))
+    checked(VlmResponse::new(&system, &a, request, p.warnings))
 }
 
 /// US 1976 at `altitude_m`; `pointer` names the field for errors.

@@ -209,7 +209,11 @@ impl SweepJob {
         match analyze_from(&converted.problem, &converted.options, warm) {
             Ok(analysis) => {
                 *previous = Some((i, analysis.equilibrium.state.clone()));
-                self.entry(i, Ok(analysis))
+                let mut entry = self.entry(i, Ok(analysis));
+                if let Some(result) = entry.result.as_mut() {
+                    result.warnings = converted.warnings;
+                }
+                entry
             }
             Err(e) => {
                 *previous = None;

@@ -898,3 +898,342 @@ async fn a_second_sweep_is_refused_while_single_analyses_still_get_through() {
     drop(first);
     server.stop().await;
 }
+
+// ---------------------------------------------------------------------------
+// Issue 12: AVL files with their airfoil files, warnings, AVL's ST listing
+// ---------------------------------------------------------------------------
+
+fn avl_data(path: &str) -> String {
+    let full = format!(
+        "{}/crates/sailtrim-physics/tests/data/avl/{path}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    std::fs::read_to_string(&full).unwrap_or_else(|e| panic!("{full}: {e}"))
+}
+
+/// The airfoil files the glider's AFILE lines name, by name.
+fn glider_airfoils() -> Value {
+    json!({
+        "naca2412.dat": avl_data("issue12/naca2412.dat"),
+        "naca6409_plain.dat": avl_data("issue12/naca6409_plain.dat"),
+        "naca4415_clockwise.dat": avl_data("issue12/naca4415_clockwise.dat"),
+    })
+}
+
+fn glider_request(airfoils: Value) -> Value {
+    json!({
+        "geometry": {"avl": avl_data("issue12/a1_glider.avl"), "airfoils": airfoils},
+        "condition": {"alpha_deg": 0.0}
+    })
+}
+
+/// AVL 3.52's run of `name` at its first α (without its BODY when it has one:
+/// what sailtrim models, with a warning).
+fn avl_reference_run(name: &str) -> Value {
+    let refs: Value = serde_json::from_str(&avl_data("issue12/reference.json")).unwrap();
+    let case = &refs["cases"][name];
+    let avl = if case["without_body"].is_object() {
+        &case["without_body"]
+    } else {
+        case
+    };
+    avl["runs"][0].clone()
+}
+
+#[tokio::test]
+async fn an_avl_aircraft_with_airfoil_files_gives_avls_numbers_over_the_api_with_its_warnings() {
+    let (status, _, body) = call(
+        config(),
+        post("/v1/aero", &glider_request(glider_airfoils()).to_string()),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{}", String::from_utf8_lossy(&body));
+    let v = json_of(&body);
+    let avl = avl_reference_run("a1_glider.avl");
+    assert_eq!(avl["alpha_deg"], 0.0);
+    let cref = 0.36;
+    let per_deg = [
+        ("CL_flap_per_deg", "CL_dflap"),
+        ("Cm_flap_per_deg", "Cm_dflap"),
+        ("CL_elevator_per_deg", "CL_delevator"),
+        ("Cm_elevator_per_deg", "Cm_delevator"),
+        ("Cl_aileron_per_deg", "Cl_daileron"),
+        ("Cn_rudder_per_deg", "Cn_drudder"),
+    ];
+    let mut rows = vec![
+        (
+            "CL",
+            v["coefficients"]["CL"].clone(),
+            avl["CL"].clone(),
+            1e-2,
+        ),
+        (
+            "CDi",
+            v["coefficients"]["CDi"].clone(),
+            avl["CDff"].clone(),
+            1e-4,
+        ),
+        (
+            "Cm",
+            v["coefficients"]["Cm"].clone(),
+            avl["Cm"].clone(),
+            1e-2,
+        ),
+        (
+            "CL_alpha",
+            v["derivatives"]["CL_alpha_per_rad"].clone(),
+            avl["CL_alpha"].clone(),
+            1e-2,
+        ),
+        (
+            "Cm_alpha",
+            v["derivatives"]["Cm_alpha_per_rad"].clone(),
+            avl["Cm_alpha"].clone(),
+            1e-2,
+        ),
+        (
+            "x_np / Cref",
+            json!(v["neutral_point_x_m"].as_f64().unwrap() / cref),
+            json!(avl["x_np"].as_f64().unwrap() / cref),
+            1.0,
+        ),
+    ];
+    for (ours, theirs) in per_deg {
+        rows.push((
+            ours,
+            v["derivatives"][ours].clone(),
+            avl["control_derivatives_per_deg"][theirs].clone(),
+            1e-4,
+        ));
+    }
+    for (q, ours, theirs, scale) in rows {
+        let (s, a) = (ours.as_f64().unwrap(), theirs.as_f64().unwrap());
+        let rel = (s - a).abs() / a.abs().max(scale);
+        assert!(
+            rel <= 1e-4,
+            "{q}: sailtrim {s}, AVL 3.52 {a}, relative {rel:.1e}"
+        );
+    }
+    // CD: the Trefftz-plane drag plus the header's CDp (AVL's CDv here);
+    // AVL's own CDtot holds its near-field induced drag instead.
+    let cd = v["coefficients"]["CD"].as_f64().unwrap();
+    let avl_cd = avl["CDff"].as_f64().unwrap() + avl["CDv"].as_f64().unwrap();
+    assert!((cd - avl_cd).abs() <= 1e-4 * avl_cd, "CD {cd} vs {avl_cd}");
+
+    // The fuselage is not modelled, and the answer says so, by line.
+    let warnings = v["warnings"].as_array().expect("warnings");
+    let body_line = avl_data("issue12/a1_glider.avl")
+        .lines()
+        .position(|l| l.trim() == "BODY")
+        .unwrap()
+        + 1;
+    let body: Vec<&Value> = warnings.iter().filter(|w| w["keyword"] == "BODY").collect();
+    assert_eq!(body.len(), 1, "{warnings:?}");
+    assert_eq!(body[0]["pointer"], "/geometry/avl");
+    assert_eq!(body[0]["avl_line"], body_line);
+    assert!(
+        body[0]["message"]
+            .as_str()
+            .unwrap()
+            .contains("not modelled"),
+        "{}",
+        body[0]
+    );
+}
+
+#[tokio::test]
+async fn a_missing_airfoil_file_is_422_naming_the_afile_line_and_the_file() {
+    let mut airfoils = glider_airfoils();
+    airfoils
+        .as_object_mut()
+        .unwrap()
+        .remove("naca6409_plain.dat");
+    let (status, headers, body) = call(
+        config(),
+        post("/v1/aero", &glider_request(airfoils).to_string()),
+    )
+    .await;
+    let v = assert_problem(
+        status,
+        &headers,
+        &body,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid-request",
+    );
+    let text = avl_data("issue12/a1_glider.avl");
+    let line = text
+        .lines()
+        .position(|l| l.trim() == "naca6409_plain.dat")
+        .unwrap()
+        + 1;
+    let e = &v["errors"][0];
+    assert_eq!(e["pointer"], "/geometry/airfoils/naca6409_plain.dat", "{v}");
+    let message = e["message"].as_str().unwrap();
+    assert!(message.contains(&format!("line {line}")), "{message}");
+    assert!(
+        message.contains("AFILE \"naca6409_plain.dat\""),
+        "{message}"
+    );
+
+    // Airfoil text that is not an airfoil: the same place, with the reason.
+    let mut airfoils = glider_airfoils();
+    airfoils["naca2412.dat"] = json!("not an airfoil\n");
+    let (status, _, body) = call(
+        config(),
+        post("/v1/aero", &glider_request(airfoils).to_string()),
+    )
+    .await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+    let v = json_of(&body);
+    assert_eq!(
+        v["errors"][0]["pointer"], "/geometry/airfoils/naca2412.dat",
+        "{v}"
+    );
+
+    // Airfoil files belong to an AVL geometry.
+    let mut r = reference();
+    r["sail"]["geometry"]["airfoils"] = glider_airfoils();
+    let (status, _, body) = call(config(), post("/v1/analyze", &r.to_string())).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(
+        json_of(&body)["errors"][0]["pointer"],
+        "/sail/geometry/airfoils"
+    );
+}
+
+/// The reference design on `sail_reference.avl` (the same sail as an AVL
+/// file) at α = 4°, where AVL's ST listing was written.
+fn avl_sail_request() -> Value {
+    let mut r = reference();
+    r["sail"]["geometry"] = json!({"avl": avl_data("sail_reference.avl")});
+    r["sail"]["center_of_mass_m"] = json!([0.462, 4.8, 0.0]);
+    r["control"] = json!({"mode": "alpha", "value": 4.0});
+    r
+}
+
+#[tokio::test]
+async fn avls_st_listing_as_the_aero_model_gives_the_lattices_equilibrium_with_a_warning() {
+    let lattice = avl_sail_request();
+    let mut st = avl_sail_request();
+    st["aero_model"] = json!({
+        "model": "derivatives",
+        "derivatives_avl_st": avl_data("sail_reference_alpha4.st"),
+    });
+    let (s1, _, b1) = call(config(), post("/v1/analyze", &lattice.to_string())).await;
+    let (s2, _, b2) = call(config(), post("/v1/analyze", &st.to_string())).await;
+    assert_eq!(s1, StatusCode::OK, "{}", String::from_utf8_lossy(&b1));
+    assert_eq!(s2, StatusCode::OK, "{}", String::from_utf8_lossy(&b2));
+    let (l, m) = (json_of(&b1), json_of(&b2));
+    // Independent models of one sail: the lattice, and AVL's derivatives of
+    // it in stability axes. What is left is AVL's linearisation (the trim has
+    // δe ≈ −4.7° and β ≈ 0.5° where the listing is for δe = β = 0).
+    for (what, tol) in [("theta_x_deg", 1e-3), ("elevator_deg", 2e-3)] {
+        let (a, b) = (
+            m["trim"][what].as_f64().unwrap(),
+            l["trim"][what].as_f64().unwrap(),
+        );
+        assert!(
+            (a - b).abs() <= tol * b.abs(),
+            "{what}: ST {a} vs lattice {b}"
+        );
+    }
+    assert_eq!(
+        l["warnings"],
+        json!([]),
+        "the AVL file has nothing approximated"
+    );
+    let w = m["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_eq!(w[0]["pointer"], "/aero_model/derivatives_avl_st");
+    assert!(w[0]["message"].as_str().unwrap().contains("linearisation"));
+
+    // A control the listing does not have, and a listing cut short.
+    let mut bad = st.clone();
+    bad["sail"]["elevator_control"] = json!("rudder");
+    let (status, _, body) = call(config(), post("/v1/analyze", &bad.to_string())).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+    let v = json_of(&body);
+    assert_eq!(v["errors"][0]["pointer"], "/sail/elevator_control", "{v}");
+    let mut cut = st.clone();
+    let text = avl_data("sail_reference_alpha4.st");
+    cut["aero_model"]["derivatives_avl_st"] = json!(text[..text.len() / 3]);
+    let (status, _, body) = call(config(), post("/v1/analyze", &cut.to_string())).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+    let v = json_of(&body);
+    assert_eq!(
+        v["errors"][0]["pointer"], "/aero_model/derivatives_avl_st",
+        "{v}"
+    );
+    // Both forms of the derivatives at once.
+    let mut both = st.clone();
+    both["aero_model"]["derivatives"] = json!({
+        "reference_area_m2": 10.4, "reference_chord_m": 1.3, "reference_span_m": 8.0,
+        "CL_alpha_per_rad": 5.0, "Cm_alpha_per_rad": -1.0
+    });
+    let (status, _, body) = call(config(), post("/v1/analyze", &both.to_string())).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(json_of(&body)["errors"][0]["pointer"], "/aero_model");
+}
+
+#[tokio::test]
+async fn a_derivative_table_is_in_stability_axes_unless_it_says_body() {
+    // AVL's ST listing of the sail at α = 4° (sail_reference_alpha4.st) as
+    // a designer would copy it into a table: the constants are the totals
+    // less the α terms, control derivatives per radian, k = S/(π·b²·e),
+    // moments about AVL's Xref. Read in stability axes (the default), the
+    // table gives the lattice's equilibrium; read in body axes it does not.
+    let table = |axes: Option<&str>| {
+        let mut r = avl_sail_request();
+        let mut d = json!({
+            "reference_area_m2": 10.4, "reference_chord_m": 1.3, "reference_span_m": 8.0,
+            "moment_reference_m": [0.4, 0.0, 0.0],
+            "CL0": 0.2987201771779485, "CL_alpha_per_rad": 4.711579613289976,
+            "CL_beta_per_rad": -0.02241906057655448, "CL_elevator_per_rad": 0.5943842731604715,
+            "CD0": 9.661244509934566e-05, "k": 0.05276278267482146,
+            "CY0": 0.0001342504185070757, "CY_alpha_per_rad": 0.01044641821761959,
+            "CY_beta_per_rad": -5.996670950672198e-05, "CY_elevator_per_rad": 8.414348335665082e-05,
+            "Cl0": -0.14369384704953342, "Cl_alpha_per_rad": -2.299203404638121,
+            "Cl_beta_per_rad": 0.01074553564819593, "Cl_elevator_per_rad": -0.296472872834078,
+            "Cm0": -0.04017942183588591, "Cm_alpha_per_rad": -1.450111415512451,
+            "Cm_beta_per_rad": 0.004539746335687305, "Cm_elevator_per_rad": -1.7117844780221432,
+            "Cn0": -0.0004200879382575892, "Cn_alpha_per_rad": 0.14099142891944,
+            "Cn_beta_per_rad": -0.0006981212020808183, "Cn_elevator_per_rad": 0.016529350768113633
+        });
+        if let Some(a) = axes {
+            d["axes"] = json!(a);
+        }
+        r["aero_model"] = json!({"model": "derivatives", "derivatives": d});
+        r
+    };
+    let theta_x = |body: &[u8]| json_of(body)["trim"]["theta_x_deg"].as_f64().unwrap();
+    let (status, _, body) = call(
+        config(),
+        post("/v1/analyze", &avl_sail_request().to_string()),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{}", String::from_utf8_lossy(&body));
+    let lattice = theta_x(&body);
+    let mut answers = Vec::new();
+    for axes in [None, Some("stability"), Some("body")] {
+        let (status, _, body) = call(config(), post("/v1/analyze", &table(axes).to_string())).await;
+        assert_eq!(
+            status,
+            StatusCode::OK,
+            "{axes:?}: {}",
+            String::from_utf8_lossy(&body)
+        );
+        answers.push(theta_x(&body));
+    }
+    let rel = |a: f64| (a - lattice).abs() / lattice.abs();
+    assert_eq!(answers[0], answers[1], "stability axes are the default");
+    assert!(
+        rel(answers[0]) < 1e-3,
+        "stability axes: {} vs lattice {lattice}",
+        answers[0]
+    );
+    assert!(
+        rel(answers[2]) > 5.0 * rel(answers[0]),
+        "body axes: {} vs lattice {lattice}",
+        answers[2]
+    );
+}

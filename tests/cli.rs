@@ -222,6 +222,88 @@ fn avl_errors_name_the_line() {
     );
 }
 
+/// The issue-12 AVL files, their airfoil files and AVL 3.52's numbers.
+fn issue12(path: &str) -> String {
+    manifest(&format!(
+        "crates/sailtrim-physics/tests/data/avl/issue12/{path}"
+    ))
+}
+
+#[test]
+fn an_avl_file_reads_its_airfoil_files_beside_it_and_gives_avls_numbers_with_warnings() {
+    let v = json(&sailtrim(
+        &[
+            "vlm",
+            "--avl",
+            &issue12("a1_glider.avl"),
+            "--alpha-deg",
+            "3",
+        ],
+        None,
+    ));
+    let refs: Value =
+        serde_json::from_str(&std::fs::read_to_string(issue12("reference.json")).unwrap()).unwrap();
+    // AVL 3.52 on the same file without its BODY (which sailtrim does not model).
+    let avl = refs["cases"]["a1_glider.avl"]["without_body"]["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["alpha_deg"] == 3.0)
+        .expect("AVL's run at 3°")
+        .clone();
+    for (ours, theirs, scale) in [
+        (&v["coefficients"]["CL"], &avl["CL"], 1e-2),
+        (&v["coefficients"]["Cm"], &avl["Cm"], 1e-2),
+        (&v["coefficients"]["CDi"], &avl["CDff"], 1e-4),
+        (
+            &v["derivatives"]["CL_alpha_per_rad"],
+            &avl["CL_alpha"],
+            1e-2,
+        ),
+        (
+            &v["derivatives"]["Cm_alpha_per_rad"],
+            &avl["Cm_alpha"],
+            1e-2,
+        ),
+    ] {
+        let (s, a) = (ours.as_f64().unwrap(), theirs.as_f64().unwrap());
+        assert!(
+            (s - a).abs() <= 1e-4 * a.abs().max(scale),
+            "sailtrim {s}, AVL {a}"
+        );
+    }
+    let warnings = v["warnings"].as_array().expect("warnings");
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w["keyword"] == "BODY" && w["avl_line"].is_u64()),
+        "{warnings:?}"
+    );
+
+    // The same file elsewhere, without its airfoil files: the AFILE line,
+    // the name and the path tried.
+    let dir = std::env::temp_dir().join(format!("sailtrim-cli-afile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let text = std::fs::read_to_string(issue12("a1_glider.avl")).unwrap();
+    let path = dir.join("glider.avl");
+    std::fs::write(&path, &text).unwrap();
+    let line = text
+        .lines()
+        .position(|l| l.trim() == "naca2412.dat")
+        .unwrap()
+        + 1;
+    let out = sailtrim(&["vlm", "--avl", path.to_str().unwrap()], None);
+    fails_with(
+        &out,
+        &[
+            &format!("line {line}"),
+            "AFILE \"naca2412.dat\"",
+            &dir.join("naca2412.dat").display().to_string(),
+        ],
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
 // ---------------------------------------------------------------------------
 // `sailtrim analyze`: the equilibrium end to end.
 // ---------------------------------------------------------------------------

@@ -10,10 +10,12 @@ use std::collections::BTreeMap;
 use sailtrim_physics::Vec3;
 use sailtrim_physics::analysis::Options;
 use sailtrim_physics::atmosphere::GravityModel;
+use sailtrim_physics::equilibrium::avl_st::{AvlStError, parse_avl_st};
 use sailtrim_physics::equilibrium::optimum::ControlVariable as PhysicsVariable;
 use sailtrim_physics::equilibrium::{
-    BalloonMass, BalloonSpec, ControlMode as PhysicsMode, DerivativeModel, Input, Inputs,
-    InvalidInput, LatticeAero, Problem, SailAero, SailBody, SolverOptions,
+    BalloonMass, BalloonSpec, ControlMode as PhysicsMode, DerivativeAxes as PhysicsAxes,
+    DerivativeModel, Input, Inputs, InvalidInput, LatticeAero, Problem, SailAero, SailBody,
+    SolverOptions,
 };
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::tether::Cable;
@@ -22,8 +24,9 @@ use sailtrim_physics::wind::{WindProfile, WindRow as PhysicsWindRow};
 
 use super::request::{
     AeroModelKind, AnalysisRequest, Control, ControlMode, ControlVariable, DEFAULT_ELEVATOR,
-    Derivatives, WindRow,
+    DerivativeAxes, Derivatives, WindRow,
 };
+use super::warning::Warning;
 use super::{FieldError, InputError, pointer_token};
 use crate::lattices::{BuildEach, BuildError, SystemSource};
 
@@ -45,11 +48,13 @@ impl Default for AnalysisLimits {
     }
 }
 
-/// A validated problem and how to analyse it.
+/// A validated problem, how to analyse it, and what the conversion
+/// approximated (the response's `warnings`).
 #[derive(Debug, Clone)]
 pub struct Converted {
     pub problem: Problem,
     pub options: Options,
+    pub warnings: Vec<Warning>,
 }
 
 impl AnalysisRequest {
@@ -78,7 +83,8 @@ impl AnalysisRequest {
         let (Some(inputs), true) = (inputs, errors.is_empty()) else {
             return Err(InputError::Invalid(errors));
         };
-        let aero = self.aero(limits, systems, inputs.sail.center_of_mass_m)?;
+        let mut warnings = Vec::new();
+        let aero = self.aero(limits, systems, inputs.sail.center_of_mass_m, &mut warnings)?;
         let problem = Problem::new(inputs, aero).map_err(|e| self.invalid(&e))?;
         if options.search.is_some() && !problem.aero.has_elevator() {
             return Err(InputError::field(
@@ -86,7 +92,11 @@ impl AnalysisRequest {
                 "a sail without an elevator trims itself: there is no control setting to search; use the `elevator` mode with value 0",
             ));
         }
-        Ok(Converted { problem, options })
+        Ok(Converted {
+            problem,
+            options,
+            warnings,
+        })
     }
 
     /// The physics' issues as the request's fields.
@@ -99,9 +109,22 @@ impl AnalysisRequest {
             .iter()
             .map(|i| FieldError {
                 pointer: self.pointer(&i.input),
-                message: i.message.clone(),
+                message: match &i.input {
+                    // A listing's coefficients have no field of their own.
+                    Input::Derivative(name) if self.derivatives_from_avl_st() => {
+                        format!("{name} (from the listing): {}", i.message)
+                    }
+                    _ => i.message.clone(),
+                },
             })
             .collect()
+    }
+
+    /// Whether the derivative model comes from an AVL `ST` listing.
+    fn derivatives_from_avl_st(&self) -> bool {
+        self.aero_model
+            .as_ref()
+            .is_some_and(|m| m.derivatives_avl_st.is_some())
     }
 
     /// Where `input` lives in this request.
@@ -134,6 +157,9 @@ impl AnalysisRequest {
             Input::WindRow { row, field } => self.wind_pointer(*row, field),
             Input::ControlMode => s("/control/mode"),
             Input::ControlValue => s("/control/value"),
+            Input::Derivative(_) if self.derivatives_from_avl_st() => {
+                s("/aero_model/derivatives_avl_st")
+            }
             Input::Derivative(name) => format!("/aero_model/derivatives/{name}"),
             Input::GravitationalConstant => s("/constants/gravitational_constant"),
             Input::EarthMass => s("/constants/earth_mass_kg"),
@@ -345,12 +371,14 @@ impl AnalysisRequest {
         }
     }
 
-    /// The aerodynamic model: the factored lattice of the geometry, or the derivatives.
+    /// The aerodynamic model: the factored lattice of the geometry, or the
+    /// derivatives; what it approximates goes to `warnings`.
     fn aero(
         &self,
         limits: &AnalysisLimits,
         systems: &dyn SystemSource,
         center_of_mass_m: Vec3,
+        warnings: &mut Vec<Warning>,
     ) -> Result<SailAero, InputError> {
         let model = self.aero_model.clone().unwrap_or_default();
         match model.model {
@@ -362,6 +390,7 @@ impl AnalysisRequest {
                     )
                 })?;
                 let converted = geometry.to_geometry("/sail/geometry")?;
+                warnings.extend(converted.warnings.iter().cloned());
                 let mach = model.mach.or(converted.avl_mach).unwrap_or(0.0);
                 let system = systems
                     .system(&converted.geometry, mach, &limits.geometry)
@@ -393,16 +422,65 @@ impl AnalysisRequest {
                 .map_err(|e| self.invalid(&e))?;
                 Ok(SailAero::Lattice(Box::new(lattice)))
             }
-            AeroModelKind::Derivatives => {
-                let d = model.derivatives.ok_or_else(|| {
-                    InputError::field(
-                        "/aero_model/derivatives",
-                        "the `derivatives` model needs its coefficients",
-                    )
-                })?;
-                Ok(SailAero::Derivatives(derivative_model(&d)))
-            }
+            AeroModelKind::Derivatives => match (&model.derivatives, &model.derivatives_avl_st) {
+                (Some(d), None) => Ok(SailAero::Derivatives(derivative_model(d, center_of_mass_m))),
+                (None, Some(text)) => {
+                    let (d, warning) = self.avl_st_model(text, center_of_mass_m)?;
+                    warnings.push(warning);
+                    Ok(SailAero::Derivatives(d))
+                }
+                _ => Err(InputError::field(
+                    "/aero_model",
+                    "the `derivatives` model needs exactly one of `derivatives` (the coefficients) or `derivatives_avl_st` (AVL's ST listing)",
+                )),
+            },
         }
+    }
+}
+
+impl AnalysisRequest {
+    /// The derivative model of an AVL `ST` listing, with the elevator the
+    /// listing's control named `sail.elevator_control` (or its only control
+    /// while that is the default name), and the warning of what the
+    /// linearisation leaves out.
+    fn avl_st_model(
+        &self,
+        text: &str,
+        center_of_mass_m: Vec3,
+    ) -> Result<(DerivativeModel, Warning), InputError> {
+        const AT: &str = "/aero_model/derivatives_avl_st";
+        let listing = |e: AvlStError| InputError::field(AT, format!("AVL ST listing: {e}"));
+        let st = parse_avl_st(text).map_err(listing)?;
+        let name = &self.sail.elevator_control;
+        let named = st.controls.iter().any(|c| &c.name == name);
+        let elevator = (named || name != DEFAULT_ELEVATOR).then_some(name.as_str());
+        let model = st
+            .derivative_model(elevator, center_of_mass_m)
+            .map_err(|e| match e {
+                AvlStError::UnknownControl { .. } | AvlStError::AmbiguousElevator { .. } => {
+                    InputError::field("/sail/elevator_control", format!("AVL ST listing: {e}"))
+                }
+                other => listing(other),
+            })?;
+        let run = |n: &str| st.value(n).map_or("?".to_string(), |v| format!("{v}"));
+        // A model was made, so one of the listing's controls (if any) is the elevator.
+        let others = st.controls.len().saturating_sub(1);
+        let mut message = format!(
+            "AVL's derivatives are a linearisation about its run at alpha = {}°, beta = {}° \
+             (CL = {}): away from it the forces and moments are linear in alpha, beta and the \
+             elevator; the drag is AVL's CDff + CDvis there, extended as CD0 + k·CL² with \
+             k = 1/(π·AR·e) from AVL's span efficiency, with no elevator drag term; the rate \
+             derivatives are not used by the static equilibrium",
+            run("Alpha"),
+            run("Beta"),
+            run("CLtot"),
+        );
+        if others > 0 {
+            message.push_str(&format!(
+                "; the listing's other {others} control(s) stay at the run's deflections"
+            ));
+        }
+        Ok((model, Warning::field(AT, message)))
     }
 }
 
@@ -413,17 +491,29 @@ fn field(pointer: impl Into<String>, message: impl Into<String>) -> FieldError {
     }
 }
 
-fn derivative_model(d: &Derivatives) -> DerivativeModel {
+/// The wire's derivative table as the physics' model: moments about
+/// `moment_reference_m` (the centre of mass when absent), loads about the
+/// centre of mass.
+fn derivative_model(d: &Derivatives, center_of_mass_m: Vec3) -> DerivativeModel {
     DerivativeModel {
         area_m2: d.reference_area_m2,
         chord_m: d.reference_chord_m,
         span_m: d.reference_span_m,
+        axes: match d.axes {
+            DerivativeAxes::Stability => PhysicsAxes::Stability,
+            DerivativeAxes::Body => PhysicsAxes::Body,
+        },
+        moment_reference_m: d.moment_reference_m.map_or(center_of_mass_m, Vec3::from),
+        center_of_mass_m,
         cl0: d.CL0,
         cl_alpha: d.CL_alpha_per_rad,
+        cl_beta: d.CL_beta_per_rad,
         cl_de: d.CL_elevator_per_rad,
         cd0: d.CD0,
         k: d.k,
         cd_de2: d.CD_elevator2_per_rad2,
+        cy0: d.CY0,
+        cy_alpha: d.CY_alpha_per_rad,
         cy_beta: d.CY_beta_per_rad,
         cy_de: d.CY_elevator_per_rad,
         roll0: d.Cl0,
@@ -438,8 +528,5 @@ fn derivative_model(d: &Derivatives) -> DerivativeModel {
         yaw_alpha: d.Cn_alpha_per_rad,
         yaw_beta: d.Cn_beta_per_rad,
         yaw_de: d.Cn_elevator_per_rad,
-        // The wire's moments are body axes until it exposes `axes`.
-        axes: sailtrim_physics::equilibrium::DerivativeAxes::Body,
-        ..DerivativeModel::default()
     }
 }

@@ -1,16 +1,20 @@
-//! Geometry on the wire: a parametric sail, explicit surfaces, or AVL text,
-//! converted into a validated [`Lattice`].
+//! Geometry on the wire: a parametric sail, explicit surfaces, or AVL text
+//! (with the text of the airfoil files its `AFILE` lines name), converted
+//! into a validated [`Lattice`], with the AVL import's warnings.
+
+use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
 use sailtrim_physics::Vec3;
-use sailtrim_physics::geometry::avl::{AvlError, parse_avl};
+use sailtrim_physics::geometry::avl::{AvlError, parse_avl_with};
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::parametric::{ParametricSail, TailParams, WingParams};
 use sailtrim_physics::geometry::{
     self as physics, Camber, GeometryError, GeometryLimits, Location,
 };
 
+use super::warning::Warning;
 use super::{InputError, pointer_token};
 
 /// A sail or wing geometry: exactly one of `parametric`, `surfaces` (with
@@ -29,9 +33,12 @@ pub struct Geometry {
     /// Reference quantities for `surfaces` (the parametric sail and AVL files bring their own).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference: Option<Reference>,
-    /// The text of an AVL 3.x geometry file.
+    /// The text of an AVL 3.x geometry file (AVL 3.52's format; what is approximated comes back in the response's `warnings`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub avl: Option<String>,
+    /// With `avl`: the text of each airfoil file its `AFILE` lines name, keyed by the file name exactly as the AFILE line writes it (quotes removed), e.g. {"naca2412.dat": "NACA 2412\n1.0 0.0013\n…"}.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub airfoils: BTreeMap<String, String>,
 }
 
 /// A wing (root at y = 0, the tether end; tip at y = span) and an optional tail.
@@ -222,11 +229,13 @@ pub struct Reference {
     pub point_m: [f64; 3],
 }
 
-/// A converted geometry and the Mach number an AVL file may have brought.
+/// A converted geometry, the Mach number an AVL file may have brought and
+/// what its import approximated.
 #[derive(Debug, Clone)]
 pub struct ConvertedGeometry {
     pub geometry: physics::Geometry,
     pub avl_mach: Option<f64>,
+    pub warnings: Vec<Warning>,
 }
 
 fn camber(naca: &Option<String>, pointer: String) -> Result<Camber, InputError> {
@@ -266,6 +275,12 @@ impl Geometry {
                 "give exactly one of `parametric`, `surfaces` (with `reference`) or `avl`",
             ));
         }
+        if self.avl.is_none() && !self.airfoils.is_empty() {
+            return Err(InputError::field(
+                format!("{base}/airfoils"),
+                "airfoil files are the AFILE airfoils of an `avl` geometry; the other forms name their camber by `naca`",
+            ));
+        }
         if let Some(p) = &self.parametric {
             let geometry = p
                 .to_params(&format!("{base}/parametric"))?
@@ -274,13 +289,21 @@ impl Geometry {
             return Ok(ConvertedGeometry {
                 geometry,
                 avl_mach: None,
+                warnings: Vec::new(),
             });
         }
         if let Some(text) = &self.avl {
-            let file = parse_avl(text).map_err(|e| avl_error(&e, &format!("{base}/avl")))?;
+            let airfoil = |name: &str| self.airfoils.get(name).cloned();
+            let file = parse_avl_with(text, &airfoil).map_err(|e| avl_error(&e, base))?;
+            let pointer = format!("{base}/avl");
             return Ok(ConvertedGeometry {
                 geometry: file.geometry,
                 avl_mach: Some(file.mach),
+                warnings: file
+                    .warnings
+                    .iter()
+                    .map(|w| Warning::avl(w, &pointer))
+                    .collect(),
             });
         }
         self.explicit_surfaces(base)
@@ -343,19 +366,21 @@ impl Geometry {
                 },
             },
             avl_mach: None,
+            warnings: Vec::new(),
         })
     }
 
-    /// Converts, validates and meshes.
+    /// Converts, validates and meshes; the conversion's Mach number and
+    /// warnings come with the lattice.
     pub fn to_lattice(
         &self,
         base: &str,
         limits: &GeometryLimits,
-    ) -> Result<(Lattice, Option<f64>), InputError> {
+    ) -> Result<(Lattice, ConvertedGeometry), InputError> {
         let converted = self.to_geometry(base)?;
         let lattice =
             Lattice::new(&converted.geometry, limits).map_err(|e| self.lattice_error(&e, base))?;
-        Ok((lattice, converted.avl_mach))
+        Ok((lattice, converted))
     }
 
     /// Where a failure to mesh this geometry lies, `base` being its pointer.
@@ -460,6 +485,22 @@ fn message_without_location(e: &GeometryError) -> String {
     text.strip_prefix(&prefix).unwrap_or(&text).to_string()
 }
 
-fn avl_error(e: &AvlError, pointer: &str) -> InputError {
-    InputError::field(pointer, format!("AVL file: {e}"))
+/// An AVL import failure below the geometry at `base`: a missing or
+/// unusable airfoil file at its entry of `airfoils`, anything else at `avl`
+/// (the message names the line).
+fn avl_error(e: &AvlError, base: &str) -> InputError {
+    match e {
+        AvlError::MissingAirfoil { line, file } => InputError::field(
+            format!("{base}/airfoils/{}", pointer_token(file)),
+            format!(
+                "AVL file line {line}: AFILE \"{file}\": no text was given for this airfoil file; \
+                 add it to `airfoils` under the name \"{file}\""
+            ),
+        ),
+        AvlError::Airfoil { file, keyword, .. } if keyword == "AFILE" => InputError::field(
+            format!("{base}/airfoils/{}", pointer_token(file)),
+            format!("AVL file: {e}"),
+        ),
+        _ => InputError::field(format!("{base}/avl"), format!("AVL file: {e}")),
+    }
 }

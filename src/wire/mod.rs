@@ -18,6 +18,7 @@ pub mod response;
 pub mod sweep;
 pub mod table;
 pub mod vlm;
+pub mod warning;
 
 use serde::de::DeserializeOwned;
 

@@ -287,15 +287,32 @@ pub struct AeroModel {
     /// Prandtl–Glauert Mach number of the lattice, in [0, 0.9) (default: an AVL file's header Mach, else 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mach: Option<f64>,
-    /// The coefficients; required with `model: derivatives`.
+    /// The coefficients; with `model: derivatives`, give this or `derivatives_avl_st`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub derivatives: Option<Derivatives>,
+    /// With `model: derivatives`, instead of `derivatives`: the text AVL's OPER command `ST` writes (its stability-derivative listing, stability axes), linearised about AVL's run; the moments are AVL's about its Xref, Yref, Zref (the geometry axes of `sail.center_of_mass_m`), and the elevator is the listing's control named `sail.elevator_control` (or its only control).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub derivatives_avl_st: Option<String>,
 }
 
-/// Thesis eqs 4.19–4.26 with the elevator drag even in δe. Coefficients in
-/// the VLM's conventions (CL normal to the flow in the x–z plane, CD along
-/// it, CY along +y; Cl, Cm, Cn in body axes, x forward, z down), moments
-/// about the centre of mass; derivatives per radian of α, β and δe.
+/// The axes of a derivative table's drag and of its roll and yaw moments.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DerivativeAxes {
+    /// Stability axes, as AVL's stability derivatives (Cl', Cn') and the thesis's eq 4.23: drag along stability x (the flow's projection on the plane of symmetry), Cl and Cn about stability x and z.
+    #[default]
+    Stability,
+    /// Body axes (x forward along the chord, z down) for Cl and Cn, drag along the flow (sailtrim's convention before issue 12).
+    Body,
+}
+
+/// Thesis eqs 4.19–4.26 with the elevator drag even in δe, plus the terms a
+/// one-sided sail has (CY0, CY_alpha, CL_beta). CL is normal to the flow in
+/// the x–z plane and CY along +y; CD and Cl, Cn are in the `axes` chosen
+/// (default stability, AVL's and the thesis's); signs as AVL's (Cl > 0 right
+/// wing down, Cm > 0 nose up, Cn > 0 nose right); moments about
+/// `moment_reference_m` (default the centre of mass); derivatives per radian
+/// of α, β and δe.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 #[allow(non_snake_case)]
@@ -306,11 +323,20 @@ pub struct Derivatives {
     pub reference_chord_m: f64,
     /// Reference span b (of Cl and Cn), m.
     pub reference_span_m: f64,
+    /// Axes of CD, Cl and Cn (default `stability`).
+    #[serde(default)]
+    pub axes: DerivativeAxes,
+    /// Point the moments are about, geometry axes (as `sail.center_of_mass_m`), m; absent: the centre of mass.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub moment_reference_m: Option<[f64; 3]>,
     /// Lift coefficient at α = δe = 0.
     #[serde(default)]
     pub CL0: f64,
     /// dCL/dα, per rad (> 0).
     pub CL_alpha_per_rad: f64,
+    /// dCL/dβ, per rad.
+    #[serde(default)]
+    pub CL_beta_per_rad: f64,
     /// dCL/dδe, per rad.
     #[serde(default)]
     pub CL_elevator_per_rad: f64,
@@ -323,6 +349,12 @@ pub struct Derivatives {
     /// Elevator drag: CD ∋ CD_elevator2·δe², per rad².
     #[serde(default)]
     pub CD_elevator2_per_rad2: f64,
+    /// Side-force coefficient at α = β = δe = 0.
+    #[serde(default)]
+    pub CY0: f64,
+    /// dCY/dα, per rad.
+    #[serde(default)]
+    pub CY_alpha_per_rad: f64,
     /// dCY/dβ, per rad.
     #[serde(default)]
     pub CY_beta_per_rad: f64,

@@ -19,6 +19,7 @@ use sailtrim_physics::equilibrium::{ControlMode as PhysicsMode, Flags as Physics
 use super::estimate::EstimateResponse;
 use super::request::ControlVariable;
 use super::vlm::{AeroDerivatives, Coefficients, Strip};
+use super::warning::Warning;
 
 /// The analysis of one candidate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -45,6 +46,9 @@ pub struct AnalysisResponse {
     /// Control mode `max_cross_wind_drift`: the setting found and what limits it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub optimum: Option<Optimum>,
+    /// What the request was accepted with but is approximated (e.g. an AVL BODY, which is not modelled, or the linearisation of an AVL ST listing), in input order; empty when nothing is.
+    #[serde(default)]
+    pub warnings: Vec<Warning>,
 }
 
 /// Trim of the sail.
@@ -348,6 +352,7 @@ impl From<&Analysis> for AnalysisResponse {
             },
             tether: a.tether.as_ref().map(TetherReport::from),
             optimum: a.optimum.as_ref().map(Optimum::from),
+            warnings: Vec::new(),
         }
     }
 }

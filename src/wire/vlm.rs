@@ -12,6 +12,7 @@ use sailtrim_physics::vlm::{
 };
 
 use super::geometry::Geometry;
+use super::warning::Warning;
 use super::{InputError, finite, pointer_token};
 
 /// A geometry and the condition to analyse it at.
@@ -66,12 +67,15 @@ pub struct VlmProblem {
     pub mach: f64,
     pub condition: Condition,
     pub trim: Option<usize>,
+    /// What the geometry's import approximated.
+    pub warnings: Vec<Warning>,
 }
 
 impl VlmRequest {
     /// Validates, meshes and factors.
     pub fn to_problem(&self, limits: &GeometryLimits) -> Result<VlmProblem, InputError> {
-        let (lattice, avl_mach) = self.geometry.to_lattice("/geometry", limits)?;
+        let (lattice, converted) = self.geometry.to_lattice("/geometry", limits)?;
+        let avl_mach = converted.avl_mach;
         let c = &self.condition;
         let mach = finite("/condition/mach", c.mach.or(avl_mach).unwrap_or(0.0))?;
         if !(0.0..0.9).contains(&mach) {
@@ -144,6 +148,7 @@ impl VlmRequest {
                 controls_rad: controls,
             },
             trim,
+            warnings: converted.warnings,
         })
     }
 }
@@ -253,6 +258,9 @@ pub struct VlmResponse {
     pub panels: usize,
     /// Prandtl–Glauert Mach number of the solve.
     pub mach: f64,
+    /// What the input was accepted with but is approximated (e.g. an AVL BODY, which is not modelled), in input order; empty when nothing is.
+    #[serde(default)]
+    pub warnings: Vec<Warning>,
 }
 
 /// The lattice's exact stability and control derivatives at a condition
@@ -388,7 +396,12 @@ impl AeroDerivatives {
 
 impl VlmResponse {
     /// The response of `analysis` of `system` for `request`.
-    pub fn new(system: &VlmSystem, analysis: &AeroAnalysis, request: &VlmRequest) -> VlmResponse {
+    pub fn new(
+        system: &VlmSystem,
+        analysis: &AeroAnalysis,
+        request: &VlmRequest,
+        warnings: Vec<Warning>,
+    ) -> VlmResponse {
         let lattice = system.lattice();
         let result = &analysis.result;
         let mut condition = request.condition.clone();
@@ -420,6 +433,7 @@ impl VlmResponse {
             trim,
             panels: lattice.panel_count(),
             mach: system.mach(),
+            warnings,
         }
     }
 }
