@@ -11,6 +11,11 @@ use tower::ServiceExt;
 
 use sailtrim::api::{AppState, Config, app};
 
+#[path = "api/fuzz.rs"]
+mod fuzz;
+#[path = "api/hardening.rs"]
+mod hardening;
+
 /// An edit of the reference request.
 type Edit = Box<dyn Fn(&mut Value)>;
 
@@ -334,7 +339,7 @@ async fn cors_preflight_allows_any_origin_and_exposes_the_headers() {
 #[tokio::test]
 async fn configured_origins_are_the_only_ones_allowed() {
     let c = Config {
-        cors_origins: vec!["https://ok.example".into()],
+        cors_origins: sailtrim::api::CorsOrigins::Only(vec!["https://ok.example".into()]),
         ..config()
     };
     let req = |origin: &str| {
@@ -385,6 +390,67 @@ async fn the_docs_page_is_served_without_the_internet() {
     let (s, _, b) = call(config(), get("/docs/swagger-ui-bundle.js")).await;
     assert_eq!(s, StatusCode::OK);
     assert!(b.len() > 100_000, "the vendored bundle is served");
+}
+
+#[tokio::test]
+async fn the_explorer_page_and_its_assets_are_served_with_their_content_types() {
+    let (s, h, b) = call(config(), get("/")).await;
+    assert_eq!(s, StatusCode::OK);
+    let header = |h: &axum::http::HeaderMap, name: header::HeaderName| {
+        h.get(name)
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_string()
+    };
+    assert_eq!(header(&h, header::CONTENT_TYPE), "text/html; charset=utf-8");
+    assert!(header(&h, header::CONTENT_SECURITY_POLICY).contains("connect-src 'self'"));
+    let page = String::from_utf8(b).expect("UTF-8 HTML");
+    // Every asset the page names is served from the binary, with its type.
+    let mut named = Vec::new();
+    for attr in ["src=\"", "href=\""] {
+        for (i, _) in page.match_indices(attr) {
+            let rest = &page[i + attr.len()..];
+            let url = &rest[..rest.find('"').expect("a closed attribute")];
+            if url.starts_with("/explorer/") && !named.contains(&url.to_string()) {
+                named.push(url.to_string());
+            }
+        }
+    }
+    named.sort();
+    assert_eq!(
+        named,
+        [
+            "/explorer/app.js",
+            "/explorer/charts.js",
+            "/explorer/icon.svg",
+            "/explorer/style.css"
+        ]
+    );
+    for (path, content_type) in [
+        ("/explorer/app.js", "text/javascript; charset=utf-8"),
+        ("/explorer/charts.js", "text/javascript; charset=utf-8"),
+        ("/explorer/style.css", "text/css; charset=utf-8"),
+        ("/explorer/icon.svg", "image/svg+xml"),
+    ] {
+        let (s, h, b) = call(config(), get(path)).await;
+        assert_eq!(s, StatusCode::OK, "{path}");
+        assert_eq!(header(&h, header::CONTENT_TYPE), content_type, "{path}");
+        assert_eq!(header(&h, header::X_CONTENT_TYPE_OPTIONS), "nosniff");
+        assert_eq!(header(&h, header::CACHE_CONTROL), "no-cache", "{path}");
+        assert!(b.len() > 100, "{path} has content");
+        // An unchanged asset revalidates to a 304 without a body.
+        let etag = header(&h, header::ETAG);
+        assert!(etag.starts_with('"') && etag.len() == 18, "{path}: {etag}");
+        let again = Request::get(path)
+            .header(header::IF_NONE_MATCH, &etag)
+            .body(Body::empty())
+            .expect("a request");
+        let (s, _, b) = call(config(), again).await;
+        assert_eq!(s, StatusCode::NOT_MODIFIED, "{path}");
+        assert!(b.is_empty());
+    }
+    let (s, _, _) = call(config(), get("/explorer/missing.js")).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
 }
 
 #[test]
@@ -532,6 +598,10 @@ async fn overload_gives_fast_503s_with_retry_after_and_nothing_else() {
     let server = start(Config {
         workers: 1,
         queue: 1,
+        // The queued heavy solve waits for the running one: on a loaded
+        // machine the two can pass the default 10 s, and a 504 is not what
+        // this test is about.
+        deadline_s: 60.0,
         ..Config::default()
     })
     .await;
@@ -1236,4 +1306,133 @@ async fn a_derivative_table_is_in_stability_axes_unless_it_says_body() {
         "body axes: {} vs lattice {lattice}",
         answers[2]
     );
+}
+
+/// Valid JSON of the wrong shape is a 422 at the field, never "malformed":
+/// enums given null or a number (with the allowed names), an array one
+/// element too long, a struct sent as an array, a repeated key.
+#[tokio::test]
+async fn wrong_shapes_are_422_at_the_field_with_what_is_allowed() {
+    let cases: Vec<(Edit, &str, &str)> = vec![
+        (
+            Box::new(|r| r["control"]["mode"] = json!(null)),
+            "/control/mode",
+            "`alpha`",
+        ),
+        (
+            Box::new(|r| r["control"]["mode"] = json!(7)),
+            "/control/mode",
+            "expected one of",
+        ),
+        (
+            Box::new(|r| r["sail"]["center_of_mass_m"] = json!([0.4, 4.8, 0.0, 1.0])),
+            "/sail/center_of_mass_m",
+            "length",
+        ),
+        (
+            Box::new(|r| r["balloon"] = json!([35000.0, 50.0, 0.47])),
+            "/balloon",
+            "object",
+        ),
+    ];
+    for (edit, pointer, says) in cases {
+        let mut r = reference();
+        edit(&mut r);
+        let (s, h, b) = call(config(), post("/v1/analyze", &r.to_string())).await;
+        let v = assert_problem(
+            s,
+            &h,
+            &b,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid-request",
+        );
+        assert_eq!(v["errors"][0]["pointer"], pointer, "{v}");
+        let message = v["errors"][0]["message"].as_str().unwrap_or_default();
+        assert!(message.contains(says), "{pointer}: {message}");
+    }
+    // A repeated key: serde would keep the last silently.
+    let text = reference().to_string();
+    let text = text.replacen("\"mass_kg\":50.0", "\"mass_kg\":50.0,\"mass_kg\":60.0", 1);
+    assert!(text.contains("\"mass_kg\":60.0"), "the edit applies");
+    let (s, h, b) = call(config(), post("/v1/analyze", &text)).await;
+    let v = assert_problem(
+        s,
+        &h,
+        &b,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid-request",
+    );
+    assert!(
+        v["errors"][0]["pointer"]
+            .as_str()
+            .is_some_and(|p| p.starts_with("/sail")),
+        "{v}"
+    );
+    // Not JSON at all stays malformed.
+    let (s, h, b) = call(config(), post("/v1/analyze", "{\"sail\": [1, 2")).await;
+    assert_problem(s, &h, &b, StatusCode::BAD_REQUEST, "malformed-json");
+}
+
+/// Inputs whose answer would not be a number (issue 11, item 4) are refused
+/// as invalid input at the field, not answered with nulls or a 500.
+#[tokio::test]
+async fn inputs_whose_answers_are_not_numbers_are_422_at_the_field() {
+    let avl = include_str!("../crates/sailtrim-physics/tests/data/avl/rect_ar6.avl");
+    let tiny_sref = avl.replacen("6.0     1.0    6.0", "1e-320  1.0    6.0", 1);
+    assert_ne!(tiny_sref, avl, "the edit applies");
+    let tiny_bref = avl.replacen("6.0     1.0    6.0", "6.0     1.0    1e-320", 1);
+    let mut huge_cd0 = serde_json::to_value(sailtrim::reference::vlm_request()).unwrap();
+    huge_cd0["geometry"]["parametric"]["wing"]["profile_polar"]["cd0"] = json!(1e308);
+    let cases = [
+        (
+            json!({"geometry": {"avl": tiny_sref}, "condition": {"alpha_deg": 4.0}}),
+            "/geometry/avl",
+            "reference.area_m2",
+        ),
+        (
+            json!({"geometry": {"avl": tiny_bref}, "condition": {"alpha_deg": 4.0}}),
+            "/geometry/avl",
+            "reference.span_m",
+        ),
+        (
+            huge_cd0,
+            "/geometry/parametric/wing/profile_polar/cd0",
+            "10",
+        ),
+    ];
+    for (body, pointer, says) in cases {
+        let (s, h, b) = call(config(), post("/v1/aero", &body.to_string())).await;
+        let v = assert_problem(
+            s,
+            &h,
+            &b,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid-request",
+        );
+        assert_eq!(v["errors"][0]["pointer"], pointer, "{v}");
+        let message = v["errors"][0]["message"].as_str().unwrap_or_default();
+        assert!(message.contains(says), "{pointer}: {message}");
+    }
+}
+
+/// The same impossible design gets the same class of answer from the full
+/// analysis and the closed forms: no equilibrium, with diagnostics, never
+/// "invalid request" (issue 11, item 8). Without shear the sail has no wind.
+#[tokio::test]
+async fn an_impossible_design_is_no_equilibrium_on_every_endpoint() {
+    let mut r = reference();
+    for row in r["wind"]["profile"].as_array_mut().unwrap() {
+        row["east_mps"] = json!(20.0);
+    }
+    for path in ["/v1/analyze", "/v1/estimate"] {
+        let (s, h, b) = call(config(), post(path, &r.to_string())).await;
+        let v = assert_problem(
+            s,
+            &h,
+            &b,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "no-equilibrium",
+        );
+        assert!(v["diagnostics"]["reason"].is_string(), "{path}: {v}");
+    }
 }

@@ -15,6 +15,7 @@ pub mod finite;
 pub mod geometry;
 pub mod request;
 pub mod response;
+mod shape;
 pub mod sweep;
 pub mod table;
 pub mod vlm;
@@ -71,8 +72,9 @@ pub fn pointer_token(token: &str) -> String {
     token.replace('~', "~0").replace('/', "~1")
 }
 
-/// Parses `text` as `T`; a type mismatch or unknown field is reported with
-/// the JSON pointer of the field, a syntax error as malformed JSON.
+/// Parses `text` as `T`; a type mismatch, an unknown field or a repeated key
+/// is reported with the JSON pointer of the field, text that is not JSON as
+/// malformed.
 pub fn from_json<T: DeserializeOwned>(text: &str) -> Result<T, InputError> {
     let mut de = serde_json::Deserializer::from_str(text);
     let parsed: Result<T, _> = serde_path_to_error::deserialize(&mut de);
@@ -81,7 +83,10 @@ pub fn from_json<T: DeserializeOwned>(text: &str) -> Result<T, InputError> {
         Err(e) => {
             let inner = e.inner();
             if inner.is_syntax() || inner.is_eof() {
-                return Err(InputError::Malformed(inner.to_string()));
+                // serde_json calls some type errors syntax errors (an enum
+                // given a number, an array one element too long).
+                return Err(shape::data_error::<T>(text)
+                    .unwrap_or_else(|| InputError::Malformed(inner.to_string())));
             }
             return Err(InputError::field(
                 to_pointer(e.path()),
@@ -90,6 +95,27 @@ pub fn from_json<T: DeserializeOwned>(text: &str) -> Result<T, InputError> {
         }
     };
     de.end().map_err(|e| InputError::Malformed(e.to_string()))?;
+    if let Some(pointer) = shape::scan(text).duplicate {
+        return Err(InputError::field(
+            pointer,
+            "this key appears more than once",
+        ));
+    }
+    Ok(value)
+}
+
+/// As [`from_json`], and an array where the contract of `T` says object is
+/// refused (a derived struct would take the sequence of its fields).
+pub fn from_json_strict<T: DeserializeOwned + utoipa::ToSchema>(
+    text: &str,
+) -> Result<T, InputError> {
+    let value = from_json::<T>(text)?;
+    let scan = shape::scan(text);
+    if !scan.arrays.is_empty()
+        && let Some(e) = shape::array_for_object(&shape::Schemas::of::<T>(), &scan.arrays)
+    {
+        return Err(InputError::Invalid(vec![e]));
+    }
     Ok(value)
 }
 

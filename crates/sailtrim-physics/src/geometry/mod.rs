@@ -268,6 +268,9 @@ impl CdClPolar {
     }
 }
 
+/// The largest profile-drag coefficient (`cd0`, `cd2`) a surface may have.
+pub const MAX_PROFILE_CD: f64 = 10.0;
+
 /// Profile-drag polar of a surface's sections: `cd = cd0 + cd2·cl²`, applied
 /// strip by strip with the strip's local lift coefficient.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -549,6 +552,7 @@ impl Geometry {
         for (i, surface) in self.surfaces.iter().enumerate() {
             surface.validate(i)?;
         }
+        self.check_reference_scale()?;
         let count = self.panel_count();
         if count > limits.max_panels {
             return Err(GeometryError::TooManyPanels {
@@ -556,6 +560,64 @@ impl Geometry {
                 count,
                 limit: limits.max_panels,
             });
+        }
+        Ok(())
+    }
+}
+
+impl Geometry {
+    /// The largest extent of the sections (leading and trailing edges), metres.
+    pub fn size_m(&self) -> f64 {
+        let points = self
+            .surfaces
+            .iter()
+            .flat_map(|s| &s.sections)
+            .flat_map(|c| {
+                [
+                    c.leading_edge_m,
+                    c.leading_edge_m + Vec3::new(c.chord_m, 0.0, 0.0),
+                ]
+            });
+        let (mut lo, mut hi) = (Vec3::repeat(f64::INFINITY), Vec3::repeat(f64::NEG_INFINITY));
+        for p in points {
+            lo = lo.inf(&p);
+            hi = hi.sup(&p);
+        }
+        let extent = hi - lo;
+        if crate::vector::is_finite(&extent) {
+            extent.max()
+        } else {
+            0.0
+        }
+    }
+
+    /// Reference quantities within a factor 10⁶ of the surfaces' own size: one
+    /// far out of scale (an AVL `Sref` of 1e-320) makes every coefficient
+    /// overflow or vanish, which is a typo, not a design.
+    fn check_reference_scale(&self) -> Result<(), GeometryError> {
+        const FACTOR: f64 = 1e6;
+        let size = self.size_m();
+        if size <= 0.0 {
+            return Ok(());
+        }
+        let r = &self.reference;
+        for (field, value, scale) in [
+            ("reference.area_m2", r.area_m2, size * size),
+            ("reference.chord_m", r.chord_m, size),
+            ("reference.span_m", r.span_m, size),
+        ] {
+            let (min, max) = (scale / FACTOR, scale * FACTOR);
+            if !(min..=max).contains(&value) {
+                return Err(GeometryError::OutOfRange {
+                    at: Location {
+                        field,
+                        ..Location::default()
+                    },
+                    value,
+                    min,
+                    max,
+                });
+            }
         }
         Ok(())
     }
@@ -632,12 +694,14 @@ impl Surface {
         if let Some(p) = self.profile_polar {
             for (field, v) in [("profile_polar.cd0", p.cd0), ("profile_polar.cd2", p.cd2)] {
                 finite(v, at(field))?;
-                if v < 0.0 {
+                // A flat plate across the flow has cd ≈ 2: a section's profile
+                // drag beyond MAX_PROFILE_CD is a unit slip, and overflows the loads.
+                if !(0.0..=MAX_PROFILE_CD).contains(&v) {
                     return Err(GeometryError::OutOfRange {
                         at: at(field)(),
                         value: v,
                         min: 0.0,
-                        max: f64::INFINITY,
+                        max: MAX_PROFILE_CD,
                     });
                 }
             }
