@@ -159,7 +159,9 @@ mod tests {
         if let Some(p) = g.parametric.as_mut() {
             p.wing.span_m = span_m;
         }
-        g.to_geometry("").expect("valid").geometry
+        g.to_geometry("", &GeometryLimits::default())
+            .expect("valid")
+            .geometry
     }
 
     #[test]

@@ -11,10 +11,12 @@ use sailtrim_physics::Vec3;
 use sailtrim_physics::analysis::{DynamicsRequest, Options};
 use sailtrim_physics::atmosphere::GravityModel;
 use sailtrim_physics::dynamics::InertiaInput;
+use sailtrim_physics::equilibrium::avl_st::{AvlStError, parse_avl_st};
 use sailtrim_physics::equilibrium::optimum::ControlVariable as PhysicsVariable;
 use sailtrim_physics::equilibrium::{
-    BalloonMass, BalloonSpec, ControlMode as PhysicsMode, DerivativeModel, Input, Inputs,
-    InvalidInput, LatticeAero, Problem, SailAero, SailBody, SolverOptions,
+    BalloonMass, BalloonSpec, ControlMode as PhysicsMode, DerivativeAxes as PhysicsAxes,
+    DerivativeModel, Input, Inputs, InvalidInput, LatticeAero, Problem, SailAero, SailBody,
+    SolverOptions,
 };
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::tether::Cable;
@@ -23,8 +25,9 @@ use sailtrim_physics::wind::{WindProfile, WindRow as PhysicsWindRow};
 
 use super::request::{
     AeroModelKind, AnalysisRequest, Control, ControlMode, ControlVariable, DEFAULT_ELEVATOR,
-    Derivatives, WindRow,
+    DerivativeAxes, Derivatives, WindRow,
 };
+use super::warning::Warning;
 use super::{FieldError, InputError, pointer_token};
 use crate::lattices::{BuildEach, BuildError, SystemSource};
 
@@ -58,11 +61,13 @@ pub enum ConvertError {
     Stopped(VlmError),
 }
 
-/// A validated problem and how to analyse it.
+/// A validated problem, how to analyse it, and what the conversion
+/// approximated (the response's `warnings`).
 #[derive(Debug, Clone)]
 pub struct Converted {
     pub problem: Problem,
     pub options: Options,
+    pub warnings: Vec<Warning>,
 }
 
 impl AnalysisRequest {
@@ -107,7 +112,14 @@ impl AnalysisRequest {
         let (Some(inputs), true) = (inputs, errors.is_empty()) else {
             return Err(InputError::Invalid(errors).into());
         };
-        let aero = self.aero(limits, systems, budget, inputs.sail.center_of_mass_m)?;
+        let mut warnings = Vec::new();
+        let aero = self.aero(
+            limits,
+            systems,
+            budget,
+            inputs.sail.center_of_mass_m,
+            &mut warnings,
+        )?;
         let problem = Problem::new(inputs, aero).map_err(|e| self.invalid(&e))?;
         if options.search.is_some() && !problem.aero.has_elevator() {
             return Err(InputError::field(
@@ -116,7 +128,11 @@ impl AnalysisRequest {
             )
             .into());
         }
-        Ok(Converted { problem, options })
+        Ok(Converted {
+            problem,
+            options,
+            warnings,
+        })
     }
 
     /// The sail's inertia input for the dynamics; `None` (with the shape
@@ -146,9 +162,22 @@ impl AnalysisRequest {
             .iter()
             .map(|i| FieldError {
                 pointer: self.pointer(&i.input),
-                message: i.message.clone(),
+                message: match &i.input {
+                    // A listing's coefficients have no field of their own.
+                    Input::Derivative(name) if self.derivatives_from_avl_st() => {
+                        format!("{name} (from the listing): {}", i.message)
+                    }
+                    _ => i.message.clone(),
+                },
             })
             .collect()
+    }
+
+    /// Whether the derivative model comes from an AVL `ST` listing.
+    fn derivatives_from_avl_st(&self) -> bool {
+        self.aero_model
+            .as_ref()
+            .is_some_and(|m| m.derivatives_avl_st.is_some())
     }
 
     /// Where `input` lives in this request.
@@ -184,6 +213,9 @@ impl AnalysisRequest {
             Input::WindRow { row, field } => self.wind_pointer(*row, field),
             Input::ControlMode => s("/control/mode"),
             Input::ControlValue => s("/control/value"),
+            Input::Derivative(_) if self.derivatives_from_avl_st() => {
+                s("/aero_model/derivatives_avl_st")
+            }
             Input::Derivative(name) => format!("/aero_model/derivatives/{name}"),
             Input::GravitationalConstant => s("/constants/gravitational_constant"),
             Input::EarthMass => s("/constants/earth_mass_kg"),
@@ -396,13 +428,15 @@ impl AnalysisRequest {
         }
     }
 
-    /// The aerodynamic model: the factored lattice of the geometry, or the derivatives.
+    /// The aerodynamic model: the factored lattice of the geometry, or the
+    /// derivatives; what it approximates goes to `warnings`.
     fn aero(
         &self,
         limits: &AnalysisLimits,
         systems: &dyn SystemSource,
         budget: &Budget,
         center_of_mass_m: Vec3,
+        warnings: &mut Vec<Warning>,
     ) -> Result<SailAero, ConvertError> {
         let model = self.aero_model.clone().unwrap_or_default();
         match model.model {
@@ -413,7 +447,8 @@ impl AnalysisRequest {
                         "the `vlm` aerodynamic model needs the sail's geometry",
                     )
                 })?;
-                let converted = geometry.to_geometry("/sail/geometry")?;
+                let converted = geometry.to_geometry("/sail/geometry", &limits.geometry)?;
+                warnings.extend(converted.warnings.iter().cloned());
                 let mach = model.mach.or(converted.avl_mach).unwrap_or(0.0);
                 let system = systems
                     .system(&converted.geometry, mach, &limits.geometry, budget)
@@ -453,16 +488,66 @@ impl AnalysisRequest {
                 .map_err(|e| self.invalid(&e))?;
                 Ok(SailAero::Lattice(Box::new(lattice)))
             }
-            AeroModelKind::Derivatives => {
-                let d = model.derivatives.ok_or_else(|| {
-                    InputError::field(
-                        "/aero_model/derivatives",
-                        "the `derivatives` model needs its coefficients",
-                    )
-                })?;
-                Ok(SailAero::Derivatives(derivative_model(&d)))
-            }
+            AeroModelKind::Derivatives => match (&model.derivatives, &model.derivatives_avl_st) {
+                (Some(d), None) => Ok(SailAero::Derivatives(derivative_model(d, center_of_mass_m))),
+                (None, Some(text)) => {
+                    let (d, warning) = self.avl_st_model(text, center_of_mass_m)?;
+                    warnings.push(warning);
+                    Ok(SailAero::Derivatives(d))
+                }
+                _ => Err(InputError::field(
+                    "/aero_model",
+                    "the `derivatives` model needs exactly one of `derivatives` (the coefficients) or `derivatives_avl_st` (AVL's ST listing)",
+                )
+                .into()),
+            },
         }
+    }
+}
+
+impl AnalysisRequest {
+    /// The derivative model of an AVL `ST` listing, with the elevator the
+    /// listing's control named `sail.elevator_control` (or its only control
+    /// while that is the default name), and the warning of what the
+    /// linearisation leaves out.
+    fn avl_st_model(
+        &self,
+        text: &str,
+        center_of_mass_m: Vec3,
+    ) -> Result<(DerivativeModel, Warning), InputError> {
+        const AT: &str = "/aero_model/derivatives_avl_st";
+        let listing = |e: AvlStError| InputError::field(AT, format!("AVL ST listing: {e}"));
+        let st = parse_avl_st(text).map_err(listing)?;
+        let name = &self.sail.elevator_control;
+        let named = st.controls.iter().any(|c| &c.name == name);
+        let elevator = (named || name != DEFAULT_ELEVATOR).then_some(name.as_str());
+        let model = st
+            .derivative_model(elevator, center_of_mass_m)
+            .map_err(|e| match e {
+                AvlStError::UnknownControl { .. } | AvlStError::AmbiguousElevator { .. } => {
+                    InputError::field("/sail/elevator_control", format!("AVL ST listing: {e}"))
+                }
+                other => listing(other),
+            })?;
+        let run = |n: &str| st.value(n).map_or("?".to_string(), |v| format!("{v}"));
+        // A model was made, so one of the listing's controls (if any) is the elevator.
+        let others = st.controls.len().saturating_sub(1);
+        let mut message = format!(
+            "AVL's derivatives are a linearisation about its run at alpha = {}°, beta = {}° \
+             (CL = {}): away from it the forces and moments are linear in alpha, beta and the \
+             elevator; the drag is AVL's CDff + CDvis there, extended as CD0 + k·CL² with \
+             k = 1/(π·AR·e) from AVL's span efficiency, with no elevator drag term; the rate \
+             derivatives are not used by the static equilibrium",
+            run("Alpha"),
+            run("Beta"),
+            run("CLtot"),
+        );
+        if others > 0 {
+            message.push_str(&format!(
+                "; the listing's other {others} control(s) stay at the run's deflections"
+            ));
+        }
+        Ok((model, Warning::field(AT, message)))
     }
 }
 
@@ -473,17 +558,29 @@ fn field(pointer: impl Into<String>, message: impl Into<String>) -> FieldError {
     }
 }
 
-fn derivative_model(d: &Derivatives) -> DerivativeModel {
+/// The wire's derivative table as the physics' model: moments about
+/// `moment_reference_m` (the centre of mass when absent), loads about the
+/// centre of mass.
+fn derivative_model(d: &Derivatives, center_of_mass_m: Vec3) -> DerivativeModel {
     DerivativeModel {
         area_m2: d.reference_area_m2,
         chord_m: d.reference_chord_m,
         span_m: d.reference_span_m,
+        axes: match d.axes {
+            DerivativeAxes::Stability => PhysicsAxes::Stability,
+            DerivativeAxes::Body => PhysicsAxes::Body,
+        },
+        moment_reference_m: d.moment_reference_m.map_or(center_of_mass_m, Vec3::from),
+        center_of_mass_m,
         cl0: d.CL0,
         cl_alpha: d.CL_alpha_per_rad,
+        cl_beta: d.CL_beta_per_rad,
         cl_de: d.CL_elevator_per_rad,
         cd0: d.CD0,
         k: d.k,
         cd_de2: d.CD_elevator2_per_rad2,
+        cy0: d.CY0,
+        cy_alpha: d.CY_alpha_per_rad,
         cy_beta: d.CY_beta_per_rad,
         cy_de: d.CY_elevator_per_rad,
         roll0: d.Cl0,

@@ -20,6 +20,7 @@ mod shape;
 pub mod sweep;
 pub mod table;
 pub mod vlm;
+pub mod warning;
 
 use serde::de::DeserializeOwned;
 

@@ -20,6 +20,7 @@ use super::dynamics::Dynamics;
 use super::estimate::EstimateResponse;
 use super::request::ControlVariable;
 use super::vlm::{AeroDerivatives, Coefficients, Strip};
+use super::warning::Warning;
 
 /// The analysis of one candidate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -49,6 +50,9 @@ pub struct AnalysisResponse {
     /// With `"dynamics": true`: the inertia used and the modes about the trim.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dynamics: Option<Dynamics>,
+    /// What the request was accepted with but is approximated (e.g. an AVL BODY, which is not modelled, or the linearisation of an AVL ST listing), in input order; empty when nothing is.
+    #[serde(default)]
+    pub warnings: Vec<Warning>,
 }
 
 /// Trim of the sail.
@@ -362,6 +366,7 @@ impl From<&Analysis> for AnalysisResponse {
             tether: a.tether.as_ref().map(TetherReport::from),
             optimum: a.optimum.as_ref().map(Optimum::from),
             dynamics: a.dynamics.as_ref().map(Dynamics::from),
+            warnings: Vec::new(),
         }
     }
 }

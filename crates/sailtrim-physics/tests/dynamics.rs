@@ -164,9 +164,16 @@ fn json() -> serde_json::Value {
 }
 
 fn glider() -> (SailAero, Inertia, f64, f64) {
+    glider_with(false)
+}
+
+/// The glider, with AVL's trailing-leg forces (`LTRFORCE`) on or off.
+fn glider_with(trailing_leg_forces: bool) -> (SailAero, Inertia, f64, f64) {
     let avl = parse_avl(GLIDER_AVL).expect("glider.avl");
     let lattice = Lattice::new(&avl.geometry, &GeometryLimits::default()).expect("lattice");
-    let system = VlmSystem::new(lattice, avl.mach).expect("factored");
+    let system = VlmSystem::new(lattice, avl.mach)
+        .expect("factored")
+        .with_trailing_leg_forces(trailing_leg_forces);
     let elevator = system.control_index("elevator").expect("elevator");
     let mass = parse_avl_mass(GLIDER_MASS).expect("glider.mass");
     let aero = SailAero::Lattice(Box::new(LatticeAero {
@@ -208,10 +215,18 @@ fn the_mass_file_sums_as_avl_sums_it() {
     assert!((g - case["gravity_mps2"].as_f64().unwrap()).abs() < 1e-12);
 }
 
-#[test]
-fn in_free_flight_the_sail_has_avls_eigenmodes() {
-    let (aero, inertia, rho, g) = glider();
-    let case = &json()["cases"]["rigid_body"];
+/// Free flight of the glider against AVL's eigenmodes of run case `case`
+/// (tolerances on |Δλ|/|λ|: roll subsidence, Dutch roll, spiral, short
+/// period, phugoid). With AVL's lattice (issue 12) every mode agrees to
+/// about 6e-9, the spiral too, though it is a near-cancellation of roll and
+/// yaw derivatives that amplifies any difference in them.
+fn free_flight_matches_avl(case: &str, trailing_leg_forces: bool, tolerances: [f64; 5]) {
+    let (aero, inertia, rho, g) = glider_with(trailing_leg_forces);
+    let case = &json()["cases"][case];
+    assert_eq!(
+        case["trailing_leg_forces"].as_bool(),
+        Some(trailing_leg_forces)
+    );
     let condition = FreeFlightCondition {
         airspeed_mps: case["velocity_mps"].as_f64().unwrap(),
         density_kg_m3: rho,
@@ -224,20 +239,17 @@ fn in_free_flight_the_sail_has_avls_eigenmodes() {
     let free = dynamics::free_flight_modes(&aero, &inertia, &condition, &options).expect("trim");
     let alpha_avl = case["alpha_deg"].as_f64().unwrap();
     let de_avl = case["elevator_deg"].as_f64().unwrap();
-    // The lattices agree to about 1e-4 in CL (issue 12).
-    assert!((free.alpha_rad.to_degrees() - alpha_avl).abs() < 1e-3 * alpha_avl.abs());
-    assert!((free.elevator_rad.to_degrees() - de_avl).abs() < 1e-3 * de_avl.abs());
+    // The lattices agree to about 1e-8 in CL (issue 12).
+    assert!((free.alpha_rad.to_degrees() - alpha_avl).abs() < 1e-6 * alpha_avl.abs());
+    assert!((free.elevator_rad.to_degrees() - de_avl).abs() < 1e-6 * de_avl.abs());
     let ours = eigenvalues(&free.modes);
-    // (name, index in AVL's list, tolerance on |Δλ|/|λ|). The spiral is a
-    // near-cancellation of roll and yaw derivatives: it amplifies the
-    // lattice's small remaining differences from AVL (the r-derivatives
-    // differ by up to 1.2 %, issue 12) to 4.5 % today.
+    // (name, index in AVL's list).
     let names = [
-        ("roll subsidence", 0, 0.01),
-        ("Dutch roll", 1, 0.01),
-        ("spiral", 3, 0.05),
-        ("short period", 4, 0.01),
-        ("phugoid", 6, 0.01),
+        ("roll subsidence", 0),
+        ("Dutch roll", 1),
+        ("spiral", 3),
+        ("short period", 4),
+        ("phugoid", 6),
     ];
     let theirs: Vec<Complex<f64>> = case["eigenvalues_per_s"]
         .as_array()
@@ -245,7 +257,7 @@ fn in_free_flight_the_sail_has_avls_eigenmodes() {
         .iter()
         .map(|e| Complex::new(e[0].as_f64().unwrap(), e[1].as_f64().unwrap()))
         .collect();
-    for (name, k, tolerance) in names {
+    for ((name, k), tolerance) in names.into_iter().zip(tolerances) {
         let t = theirs[k];
         let mode = free
             .modes
@@ -264,6 +276,19 @@ fn in_free_flight_the_sail_has_avls_eigenmodes() {
         );
         assert_eq!(mode.name, name, "{o}");
     }
+}
+
+#[test]
+fn in_free_flight_the_sail_has_avls_eigenmodes() {
+    free_flight_matches_avl("rigid_body", false, [1e-6; 5]);
+}
+
+/// AVL's LTRFORCE moves the Dutch roll by 8 % and the spiral from +0.038
+/// to +0.013 /s on this glider (the fin's trailing legs carry side force in
+/// yaw): the lattice's trailing-leg forces must move them as AVL's do.
+#[test]
+fn with_trailing_leg_forces_the_free_flight_modes_are_avls_too() {
+    free_flight_matches_avl("rigid_body_trailing_legs", true, [1e-6; 5]);
 }
 
 // ---------------------------------------------------------------------------

@@ -24,6 +24,7 @@ fn lattice_4000() -> Lattice {
         twist_rad: 0.0,
         camber: Camber::FlatPlate,
         controls: vec![],
+        options: Default::default(),
     };
     let geometry = Geometry {
         surfaces: vec![Surface {
@@ -35,12 +36,14 @@ fn lattice_4000() -> Lattice {
             spanwise_spacing: Spacing::Cosine,
             mirror_y_m: None,
             profile_polar: None,
+            options: Default::default(),
         }],
         reference: Reference {
             area_m2: 6.0,
             chord_m: 1.0,
             span_m: 6.0,
             point_m: Vec3::new(0.25, 0.0, 0.0),
+            cd_parasite: 0.0,
         },
     };
     let limits = GeometryLimits { max_panels: 4000 };

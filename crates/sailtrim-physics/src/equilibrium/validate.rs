@@ -339,6 +339,14 @@ impl DerivativeModel {
         for (name, v) in self.coefficients() {
             issues.check(Input::Derivative(name), check::finite(v));
         }
+        for (name, point) in [
+            ("moment_reference_m", self.moment_reference_m),
+            ("center_of_mass_m", self.center_of_mass_m),
+        ] {
+            if !point.iter().all(|v| v.is_finite()) {
+                issues.push(Input::Derivative(name), "must be finite coordinates");
+            }
+        }
         if self.cl_alpha.is_finite() && self.cl_alpha <= 0.0 {
             issues.push(
                 Input::Derivative("CL_alpha_per_rad"),
@@ -351,14 +359,17 @@ impl DerivativeModel {
     }
 
     /// Every coefficient with its name on the wire.
-    fn coefficients(&self) -> [(&'static str, f64); 20] {
+    fn coefficients(&self) -> [(&'static str, f64); 23] {
         [
             ("CL0", self.cl0),
             ("CL_alpha_per_rad", self.cl_alpha),
+            ("CL_beta_per_rad", self.cl_beta),
             ("CL_elevator_per_rad", self.cl_de),
             ("CD0", self.cd0),
             ("k", self.k),
             ("CD_elevator2_per_rad2", self.cd_de2),
+            ("CY0", self.cy0),
+            ("CY_alpha_per_rad", self.cy_alpha),
             ("CY_beta_per_rad", self.cy_beta),
             ("CY_elevator_per_rad", self.cy_de),
             ("Cl0", self.roll0),

@@ -5,6 +5,13 @@
 //! (q = ½), so coefficients follow by dividing by `q·S`. The near-field
 //! Kutta–Joukowski force gives lift, side force and moments; the drag is the
 //! Trefftz-plane induced drag plus the strip-wise profile drag.
+//!
+//! Optionally (AVL's `LTRFORCE`, see [`VlmSystem::with_trailing_leg_forces`])
+//! the near field also includes the Kutta–Joukowski force on the stretch of
+//! each trailing leg that lies over the surface, from its bound-vortex end to
+//! the trailing edge, in the freestream and rotation velocity alone (AVL
+//! 3.52 `aero.f`, SFFORC, the block after "Add h.v. forces from the parts of
+//! trailing legs which lie on the surface").
 
 use super::system::{BASE_UNITS, VlmSystem};
 use super::{Condition, VlmError};
@@ -23,7 +30,8 @@ pub struct Coefficients {
     pub cdi: f64,
     /// Induced drag from the near-field (Kutta–Joukowski) forces, for comparison.
     pub cdi_near_field: f64,
-    /// Profile drag from the surfaces' polars.
+    /// Profile drag: the surfaces' polars plus the reference's parasite
+    /// `cd_parasite` (AVL's CDv).
     pub cd_profile: f64,
     /// Side force along +y.
     pub cy: f64,
@@ -127,6 +135,52 @@ impl VlmSystem {
         self.run(condition, true)
     }
 
+    /// Includes (`true`) or leaves out (`false`, the default) the forces on
+    /// the trailing legs over the surface, AVL's `LTRFORCE` switch. They act
+    /// only where the local air crosses the legs: in sideslip-free flight
+    /// without rates they are a side force of the two legs of each horseshoe
+    /// that nearly cancel; with a roll or yaw rate they change the lateral
+    /// rate derivatives (AVL 3.52 on `sail_reference.avl`: CY_p ×8.6,
+    /// Cn_p by 2 %). AVL 3.52 as optvl 2.5.0 runs it starts with the switch
+    /// off, and so does sailtrim; the lift, the Trefftz drag, Cm and the
+    /// circulation are the same either way.
+    pub fn with_trailing_leg_forces(mut self, on: bool) -> VlmSystem {
+        self.trailing_leg_forces = on;
+        self
+    }
+
+    /// Whether the loads include the trailing-leg forces.
+    pub fn trailing_leg_forces(&self) -> bool {
+        self.trailing_leg_forces
+    }
+
+    /// The force on the trailing legs of panel `i` over the surface and its
+    /// moment about the reference point, per unit ρ, for circulation `gamma`
+    /// in the freestream `free` with body rate `omega` (geometry axes). As
+    /// AVL's SFFORC: each leg runs along x from its bound-vortex end to the
+    /// strip's trailing edge there (the leg at `a` points upstream into `a`,
+    /// the one at `b` downstream), acts at its middle, and sees the
+    /// freestream and rotation only, not the induced velocity, which varies
+    /// along it.
+    fn leg_load(&self, i: usize, gamma: f64, free: Vec3, omega: Vec3) -> (Vec3, Vec3) {
+        let panel = &self.lattice.panels[i];
+        let te = self.lattice.strips[panel.strip].trailing_edge_x_m;
+        let center = self.rotation_center;
+        let mut force = Vec3::zeros();
+        let mut moment = Vec3::zeros();
+        for (end, te_x, length) in [
+            (panel.bound_a, te[0], panel.bound_a.x - te[0]),
+            (panel.bound_b, te[1], te[1] - panel.bound_b.x),
+        ] {
+            let at = Vec3::new(0.5 * (end.x + te_x), end.y, end.z);
+            let v = free - omega.cross(&(at - center));
+            let f = v.cross(&Vec3::new(length, 0.0, 0.0)) * gamma;
+            force += f;
+            moment += (at - center).cross(&f);
+        }
+        (force, moment)
+    }
+
     /// Index of the control called `name`.
     pub fn control_index(&self, name: &str) -> Result<usize, VlmError> {
         self.lattice
@@ -215,6 +269,9 @@ impl VlmSystem {
         // the efficiency compares far-field lift with far-field drag.
         let (mut lift_ff, mut side_ff) = (0.0, 0.0);
         for (s, strip) in self.lattice.strips.iter().enumerate() {
+            if !strip.counts_loads {
+                continue;
+            }
             let g = field.strip_gamma[s] / (Q * r.area_m2);
             lift_ff += g * (strip.trefftz_b[0] - strip.trefftz_a[0]);
             side_ff -= g * (strip.trefftz_b[1] - strip.trefftz_a[1]);
@@ -323,15 +380,86 @@ impl VlmSystem {
         d / Q
     }
 
+    /// AVL's viscous force on a strip with a CD(CL) polar (aero.f `SFFORC`),
+    /// per unit V and ρ, and its derivative along `(dF, dcoef)`: the strip's
+    /// cl is its near-field force `strip_force` along the local lift
+    /// direction `unit(V∞ × (0, n_z, −n_y))` over `q·c·w` (chord at the
+    /// control station), the drag `cd(cl)·q·c·w` acts along the onset
+    /// velocity (freestream + rotation) at the quarter chord, scaled by its
+    /// magnitude, with no moment about that point. Returns `(F, dF, cd)`.
+    fn cd_cl_force(
+        &self,
+        v: &crate::geometry::mesh::StripCdCl,
+        strip: &crate::geometry::mesh::Strip,
+        strip_force: Vec3,
+        coef: &[f64],
+        derivative: Option<(Vec3, &[f64])>,
+    ) -> (Vec3, Vec3, f64) {
+        let qs = Q * v.area_m2;
+        let arm = v.point_m - self.rotation_center;
+        let v_inf = Vec3::new(coef[0], coef[1], coef[2]);
+        let omega = Vec3::new(coef[3], coef[4], coef[5]);
+        let veff = v_inf - omega.cross(&arm);
+        let mag = veff.norm();
+        let span = Vec3::new(0.0, strip.normal.z, -strip.normal.y);
+        let w = v_inf.cross(&span);
+        let wn = w.norm();
+        let lift = if wn == 0.0 { Vec3::z() } else { w / wn };
+        let cl = lift.dot(&strip_force) / qs;
+        let (cd, dcd) = v.polar.drag(cl);
+        let f = veff * (mag * cd * qs);
+        let df = derivative.map_or(Vec3::zeros(), |(dstrip, dcoef)| {
+            let dv_inf = Vec3::new(dcoef[0], dcoef[1], dcoef[2]);
+            let domega = Vec3::new(dcoef[3], dcoef[4], dcoef[5]);
+            let dveff = dv_inf - domega.cross(&arm);
+            let dlift = if wn == 0.0 {
+                Vec3::zeros()
+            } else {
+                let dw = dv_inf.cross(&span);
+                (dw - lift * lift.dot(&dw)) / wn
+            };
+            let dcl = (lift.dot(&dstrip) + dlift.dot(&strip_force)) / qs;
+            let dmag = if mag == 0.0 {
+                0.0
+            } else {
+                veff.dot(&dveff) / mag
+            };
+            (dveff * mag + veff * dmag) * (cd * qs) + veff * (mag * dcd * dcl * qs)
+        });
+        (f, df, cd)
+    }
+
+    /// The header parasite drag (AVL's CDp) per unit V and ρ: along the
+    /// freestream, with no moment (aero.f AERO adds it to the totals only).
+    fn parasite_drag(&self) -> f64 {
+        let r = &self.lattice.reference;
+        Q * r.area_m2 * r.cd_parasite
+    }
+
     fn loads(&self, inputs: &Inputs, field: &Field) -> (Sensitivity, Vec<StripLoad>) {
         let lattice = &self.lattice;
         let center = self.rotation_center;
         let mut force = Vec3::zeros();
         let mut moment = Vec3::zeros();
+        let mut strip_force = vec![Vec3::zeros(); lattice.strips.len()];
         for i in 0..lattice.panel_count() {
+            // AVL's NOLOAD: the surface is solved but left out of the totals.
+            let s = lattice.panels[i].strip;
+            if !lattice.strips[s].counts_loads {
+                continue;
+            }
             let f = field.velocity[i].cross(&self.bound_vectors[i]) * field.gamma[i];
             force += f;
+            strip_force[s] += f;
             moment += (self.midpoints[i] - center).cross(&f);
+        }
+        if self.trailing_leg_forces {
+            let (free, omega) = rates(&inputs.coef);
+            for i in 0..lattice.panel_count() {
+                let (f, m) = self.leg_load(i, field.gamma[i], free, omega);
+                force += f;
+                moment += m;
+            }
         }
         let near_field_drag = force.dot(&inputs.freestream);
         let mut strips = Vec::with_capacity(lattice.strips.len());
@@ -339,8 +467,19 @@ impl VlmSystem {
         for (s, strip) in lattice.strips.iter().enumerate() {
             let g = field.strip_gamma[s];
             let cl = 2.0 * g / strip.chord_m;
-            let cd = strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl);
-            let d = Q * strip.area_m2 * cd;
+            let mut cd = strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl);
+            if let Some(v) = strip.cd_cl.filter(|_| strip.counts_loads) {
+                let (f, _, cdv) = self.cd_cl_force(&v, strip, strip_force[s], &inputs.coef, None);
+                force += f;
+                moment += (v.point_m - center).cross(&f);
+                profile_drag += f.dot(&inputs.freestream);
+                cd += cdv;
+            }
+            let d = if strip.counts_loads {
+                Q * strip.area_m2 * strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl)
+            } else {
+                0.0
+            };
             let f = inputs.freestream * d;
             force += f;
             moment += (strip.quarter_chord_m() - center).cross(&f);
@@ -358,12 +497,18 @@ impl VlmSystem {
         }
         let induced_drag = self.trefftz_drag_per_q(&field.strip_gamma, &field.strip_gamma) * Q;
         let applied = force;
-        let total = force + inputs.freestream * (induced_drag - near_field_drag);
+        let total = force
+            + inputs.freestream * (induced_drag - near_field_drag)
+            + inputs.freestream * self.parasite_drag();
         let loads = self.sensitivity(
             total,
             applied,
             moment,
-            [induced_drag, near_field_drag, profile_drag],
+            [
+                induced_drag,
+                near_field_drag,
+                profile_drag + self.parasite_drag(),
+            ],
             inputs,
             None,
         );
@@ -483,21 +628,54 @@ impl VlmSystem {
         let mut force = Vec3::zeros();
         let mut dforce = Vec3::zeros();
         let mut dmoment = Vec3::zeros();
+        let mut strip_force = vec![(Vec3::zeros(), Vec3::zeros()); lattice.strips.len()];
         for i in 0..lattice.panel_count() {
+            let s = lattice.panels[i].strip;
+            if !lattice.strips[s].counts_loads {
+                continue;
+            }
             let l = self.bound_vectors[i];
             let f = field.velocity[i].cross(&l) * field.gamma[i];
             let df =
                 field.velocity[i].cross(&l) * d.gamma[i] + d.velocity[i].cross(&l) * field.gamma[i];
             force += f;
             dforce += df;
+            strip_force[s].0 += f;
+            strip_force[s].1 += df;
             dmoment += (self.midpoints[i] - center).cross(&df);
+        }
+        if self.trailing_leg_forces {
+            // Bilinear in (Γ, velocity): d(Γ·v × g) = dΓ·v × g + Γ·dv × g.
+            let (free, omega) = rates(&inputs.coef);
+            let (dfree, domega) = rates(dcoef);
+            for i in 0..lattice.panel_count() {
+                let (f, _) = self.leg_load(i, field.gamma[i], free, omega);
+                let (df_g, dm_g) = self.leg_load(i, d.gamma[i], free, omega);
+                let (df_v, dm_v) = self.leg_load(i, field.gamma[i], dfree, domega);
+                force += f;
+                dforce += df_g + df_v;
+                dmoment += dm_g + dm_v;
+            }
         }
         let near_field_drag = force.dot(&inputs.freestream);
         let d_near_field_drag = dforce.dot(&inputs.freestream) + force.dot(&dv);
         let mut profile = Vec3::zeros();
         let mut d_profile_drag = 0.0;
         for (s, strip) in lattice.strips.iter().enumerate() {
-            let Some(polar) = strip.profile_polar else {
+            if let Some(v) = strip.cd_cl.filter(|_| strip.counts_loads) {
+                let (f, df, _) = self.cd_cl_force(
+                    &v,
+                    strip,
+                    strip_force[s].0,
+                    &inputs.coef,
+                    Some((strip_force[s].1, dcoef)),
+                );
+                profile += f;
+                dforce += df;
+                dmoment += (v.point_m - center).cross(&df);
+                d_profile_drag += df.dot(&inputs.freestream) + f.dot(&dv);
+            }
+            let Some(polar) = strip.profile_polar.filter(|_| strip.counts_loads) else {
                 continue;
             };
             let cl = 2.0 * field.strip_gamma[s] / strip.chord_m;
@@ -517,10 +695,13 @@ impl VlmSystem {
         let applied = force + profile;
         let d_applied = dforce;
         // total = applied + V̂ (D_T − D_nf)
-        let total = applied + inputs.freestream * (induced - near_field_drag);
+        let parasite = self.parasite_drag();
+        let total = applied
+            + inputs.freestream * (induced - near_field_drag)
+            + inputs.freestream * parasite;
         let d_total = d_applied
             + inputs.freestream * (d_induced - d_near_field_drag)
-            + dv * (induced - near_field_drag);
+            + dv * (induced - near_field_drag + parasite);
         self.sensitivity(
             d_total,
             d_applied,
@@ -530,6 +711,14 @@ impl VlmSystem {
             Some((total, dv, dl)),
         )
     }
+}
+
+/// The freestream and body rate of a superposition vector (its base block).
+fn rates(coef: &[f64]) -> (Vec3, Vec3) {
+    (
+        Vec3::new(coef[0], coef[1], coef[2]),
+        Vec3::new(coef[3], coef[4], coef[5]),
+    )
 }
 
 impl Derivatives {

@@ -36,8 +36,11 @@ pub(crate) struct Horseshoes {
     cross_eps: Vec<f64>,
     /// Core radius⁴ used when the point belongs to another surface.
     core4: Vec<f64>,
-    /// Panel ranges of the lattice's components (geometry surfaces).
+    /// Runs of consecutive panels of one component (a geometry surface and
+    /// its mirror image, or the surfaces of one AVL `COMPONENT`).
     pub(crate) components: Vec<std::ops::Range<usize>>,
+    /// The component ([`LatticeSurface::component`](crate::geometry::mesh::LatticeSurface::component)) of each run.
+    pub(crate) component_ids: Vec<usize>,
     inv_beta: f64,
     arch: Arch,
 }
@@ -56,6 +59,7 @@ impl Horseshoes {
             cross_eps: Vec::with_capacity(n),
             core4: Vec::with_capacity(n),
             components: Vec::new(),
+            component_ids: Vec::new(),
             inv_beta,
             arch: Arch::new(),
         };
@@ -74,24 +78,25 @@ impl Horseshoes {
             h.core4.push((core_per_width * width).powi(4));
         }
         let component = |panel: usize| {
-            lattice.surfaces[lattice.strips[lattice.panels[panel].strip].surface].source
+            lattice.surfaces[lattice.strips[lattice.panels[panel].strip].surface].component
         };
         let mut start = 0;
         for j in 1..=n {
             if j == n || component(j) != component(start) {
                 h.components.push(start..j);
+                h.component_ids.push(component(start));
                 start = j;
             }
         }
         h
     }
 
-    /// The component (index into [`Horseshoes::components`]) of every panel.
+    /// The component id ([`Horseshoes::component_ids`]) of every panel.
     pub(crate) fn component_of_each_panel(&self) -> Vec<usize> {
         let n = self.components.last().map_or(0, |r| r.end);
         let mut own = vec![0; n];
-        for (c, r) in self.components.iter().enumerate() {
-            own[r.clone()].iter_mut().for_each(|o| *o = c);
+        for (r, &id) in self.components.iter().zip(&self.component_ids) {
+            own[r.clone()].iter_mut().for_each(|o| *o = id);
         }
         own
     }
@@ -140,7 +145,7 @@ impl Horseshoes {
                 &self.by[r.clone()],
                 &self.bz[r.clone()],
             ];
-            let form = if c == own {
+            let form = if self.component_ids[c] == own {
                 Form::Exact {
                     eps2: &self.eps2[r.clone()],
                     cross_eps: &self.cross_eps[r.clone()],
@@ -398,11 +403,11 @@ mod tests {
                 let mut points: Vec<(Vec3, usize)> = Vec::new();
                 for (c, range) in h.components.iter().enumerate() {
                     for i in range.clone().step_by(7) {
-                        points.push((lattice.panels[i].control_point, c));
-                        points.push((lattice.panels[i].bound_midpoint(), c));
+                        points.push((lattice.panels[i].control_point, h.component_ids[c]));
+                        points.push((lattice.panels[i].bound_midpoint(), h.component_ids[c]));
                     }
                 }
-                points.push((Vec3::new(2.0, 3.3, 0.7), 0));
+                points.push((Vec3::new(2.0, 3.3, 0.7), h.component_ids[0]));
                 let normal = Vec3::new(0.1, -0.2, 0.9).normalize();
                 for (p, own) in points {
                     h.velocities(p, own, [&mut u, &mut v, &mut w]);
@@ -410,7 +415,7 @@ mod tests {
                     for (c, range) in h.components.iter().enumerate() {
                         for j in range.clone() {
                             let panel = &lattice.panels[j];
-                            let expected = if c == own {
+                            let expected = if h.component_ids[c] == own {
                                 horseshoe(p, panel.bound_a, panel.bound_b, inv_beta)
                             } else {
                                 let width = lattice.strips[panel.strip].width_m;

@@ -54,6 +54,9 @@ pub struct VlmSystem {
     pub(crate) bound_vectors: Vec<Vec3>,
     /// Trefftz-plane normal wash at strip `s` per unit circulation of strip `t`, `[s * S + t]`.
     pub(crate) trefftz: Vec<f64>,
+    /// Whether the loads include the forces on the trailing legs' stretch
+    /// over the surface (AVL's `LTRFORCE`; see `VlmSystem::with_trailing_leg_forces`).
+    pub(crate) trailing_leg_forces: bool,
 }
 
 /// Timings of the phases of [`VlmSystem::new`], for benches and logs.
@@ -201,6 +204,7 @@ impl VlmSystem {
                 midpoints,
                 bound_vectors,
                 trefftz,
+                trailing_leg_forces: false,
             },
             times,
         ))
@@ -252,9 +256,24 @@ fn influence_matrix(
         if i % ROWS_PER_CHECK == 0 {
             budget.check()?;
         }
+        if let Some(strip) = kutta_free(lattice, i) {
+            // AVL's NOWAKE (asetup.f SETUP): this row is Σ_strip Γ = 0.
+            for (j, a) in at.col_as_slice_mut(i).iter_mut().enumerate() {
+                let k = j.wrapping_sub(strip.first_panel);
+                *a = if k < strip.panel_count { 1.0 } else { 0.0 };
+            }
+            continue;
+        }
         horseshoes.normal_wash(p.control_point, p.normal, own[i], at.col_as_slice_mut(i));
     }
     Ok(at)
+}
+
+/// The strip of panel `i` if `i` is the trailing-edge panel of a strip that
+/// sheds no wake: its equation is the strip's zero net circulation.
+fn kutta_free(lattice: &Lattice, i: usize) -> Option<&crate::geometry::mesh::Strip> {
+    let strip = &lattice.strips[lattice.panels[i].strip];
+    (!strip.sheds_wake && i + 1 == strip.first_panel + strip.panel_count).then_some(strip)
 }
 
 /// LU factors with partial pivoting, computed in place in the matrix itself
@@ -470,6 +489,12 @@ fn unit_right_hand_sides(lattice: &Lattice, center: Vec3) -> Mat<f64> {
         } else {
             lattice.control_normal(i, block - 1)
         };
+        // AVL's NOALBE: such a surface's tangency ignores the freestream.
+        if (k < 3 && !lattice.strips[panel.strip].sees_freestream)
+            || kutta_free(lattice, i).is_some()
+        {
+            return 0.0;
+        }
         -unit_velocity(k, panel.control_point, center).dot(&normal)
     })
 }
@@ -545,9 +570,18 @@ fn trefftz_matrix(lattice: &Lattice) -> Vec<f64> {
     let mut t = vec![0.0; ns * ns];
     for (s, ss) in strips.iter().enumerate() {
         let centre = ss.trefftz_control;
-        let comp_s = lattice.surfaces[ss.surface].source;
+        let comp_s = lattice.surfaces[ss.surface].component;
         for (u, su) in strips.iter().enumerate() {
-            let core = if lattice.surfaces[su.surface].source == comp_s {
+            // AVL's TPFORC: a NOLOAD strip's wake still induces (the
+            // LFLOAD test on inducers is commented out there, "Bug 6/13/14
+            // HHY"), but its own drag is not counted.
+            if !ss.counts_loads {
+                continue;
+            }
+            // AVL's iYsym images induce on the real half without a core.
+            let image = lattice.surfaces[ss.surface].symmetry_image
+                != lattice.surfaces[su.surface].symmetry_image;
+            let core = if image || lattice.surfaces[su.surface].component == comp_s {
                 0.0
             } else {
                 CORE_PER_STRIP_WIDTH * su.width_m
