@@ -19,6 +19,7 @@ use crate::wire::request::AnalysisRequest;
 use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResult};
 use crate::wire::table;
 use crate::wire::vlm::VlmRequest;
+use crate::wire::wind_csv::wind_from_csv;
 use crate::wire::{InputError, from_json_strict};
 
 #[derive(Debug, Parser)]
@@ -66,6 +67,9 @@ pub enum Command {
         /// Also the modes of the motion about the trim (as `"dynamics": true`).
         #[arg(long)]
         dynamics: bool,
+        /// A wind table as CSV (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction) replacing the request's `wind`.
+        #[arg(long, value_name = "FILE.csv")]
+        wind: Option<PathBuf>,
         #[command(flatten)]
         limits: RequestLimits,
     },
@@ -73,6 +77,9 @@ pub enum Command {
     Modes {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
         file: Option<String>,
+        /// A wind table as CSV (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction) replacing the request's `wind`.
+        #[arg(long, value_name = "FILE.csv")]
+        wind: Option<PathBuf>,
         #[command(flatten)]
         limits: RequestLimits,
     },
@@ -82,6 +89,9 @@ pub enum Command {
     Estimate {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
         file: Option<String>,
+        /// A wind table as CSV (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction) replacing the request's `wind`.
+        #[arg(long, value_name = "FILE.csv")]
+        wind: Option<PathBuf>,
         #[command(flatten)]
         limits: RequestLimits,
     },
@@ -378,8 +388,8 @@ pub fn run(command: Command) -> Result<String, CliError> {
             ExampleKind::Vlm => Ok(to_json(&reference::vlm_request())),
         },
         Command::Vlm(args) => vlm(args),
-        Command::Estimate { file, limits } => {
-            let request = analysis_request(file)?;
+        Command::Estimate { file, wind, limits } => {
+            let request = analysis_request(file, wind)?;
             let deadline = deadline(&limits)?;
             Ok(to_json(&run::estimate(
                 &request,
@@ -390,16 +400,17 @@ pub fn run(command: Command) -> Result<String, CliError> {
         Command::Analyze {
             file,
             dynamics,
+            wind,
             limits,
         } => {
-            let mut request = analysis_request(file)?;
+            let mut request = analysis_request(file, wind)?;
             request.dynamics |= dynamics;
             let deadline = deadline(&limits)?;
             let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
             Ok(to_json(&response))
         }
-        Command::Modes { file, limits } => {
-            let mut request = analysis_request(file)?;
+        Command::Modes { file, wind, limits } => {
+            let mut request = analysis_request(file, wind)?;
             request.dynamics = true;
             let deadline = deadline(&limits)?;
             let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
@@ -415,11 +426,21 @@ fn deadline(limits: &RequestLimits) -> Result<run::Deadline, CliError> {
         .map_err(|m| InputError::field("--deadline-s", m).into())
 }
 
-fn analysis_request(file: Option<String>) -> Result<AnalysisRequest, CliError> {
-    Ok(match file {
+/// The request of `file` (or the reference design), with the wind table of
+/// `wind` when one is given.
+fn analysis_request(
+    file: Option<String>,
+    wind: Option<PathBuf>,
+) -> Result<AnalysisRequest, CliError> {
+    let mut request = match file {
         Some(path) => from_json_strict::<AnalysisRequest>(&read_text(&path)?)?,
         None => reference::analysis_request(),
-    })
+    };
+    if let Some(path) = wind {
+        let shown = path.display().to_string();
+        request.wind = wind_from_csv(&read_text(&shown)?, &format!("--wind {shown}"))?;
+    }
+    Ok(request)
 }
 
 fn simulate(args: &SimulateArgs) -> Result<String, CliError> {

@@ -1,26 +1,11 @@
-//! The built-in reference design (physics.md §10): the default input of every
-//! command. It is a choice made from the thesis's figures, not the thesis's
-//! own design, which does not give sail area, span, tail or tether geometry.
-//!
-//! Where each number comes from:
-//! - wing span 8 m, chords 1.6/1.0 m (10.4 m², AR ≈ 6.2): sized so that a
-//!   50 kg sail has ≈ 4.8 kg/m², near the thesis's Helios-like 3.3 kg/m², and
-//!   the chord Reynolds number at 20 km is ≈ 7e4 (the thesis's value);
-//! - NACA 4412 camber: a common low-Reynolds cambered section (our choice);
-//! - tail 3 m × 0.8 m, 4 m behind the wing root's leading edge, elevator on the
-//!   aft 35 %: our choice, in proportion to the prototype's 2.4 m tail surface;
-//! - profile drag cd0 = 0.012 (wing), 0.010 (tail): typical at Re ≈ 7e4;
-//! - sail mass 50 kg: the thesis's heavier spanwise-CG case (its original
-//!   design was ≈ 90 kg, its CG study used 10 and 50 kg);
-//! - tether at the wing root (the upper end), 25 % of the root chord; centre
-//!   of mass 60 % of the span below it at 30 % of the local chord (ballast
-//!   near the lower end): our choice;
-//! - CL_max 1.0 at Re ≈ 7e4 (thesis), elevator ±20° (our choice);
-//! - balloon radius 50 m (volume 523 599 m³), drag coefficient 0.47, floating
-//!   at 35 km with the sail hanging at zero lift; tether 15 km (thesis);
-//! - wind 10 m/s at 20 km, 30 m/s at 35 km, from the west, linear between:
-//!   the thesis's 20 m/s difference between 35 and 20 km;
-//! - control CL = 0.8: below CL_max with a margin (our choice).
+//! The built-in reference design (physics.md §10) as requests: the default
+//! input of every command and the examples of the API. The design itself is
+//! `sailtrim_physics::reference` (where each number comes from is said
+//! there); this writes it in the wire's form (degrees, names, optional
+//! fields), so the two cannot drift apart (a test here checks that the
+//! request converts to the physics crate's reference problem).
+
+use sailtrim_physics::reference as design;
 
 use crate::wire::geometry::{Geometry, Parametric, Polar, Tail, Wing};
 use crate::wire::request::{
@@ -30,36 +15,41 @@ use crate::wire::vlm::{FlowCondition, VlmRequest};
 
 /// The reference sail's geometry.
 pub fn sail_geometry() -> Geometry {
+    let sail = design::sail();
+    let (w, polar) = (
+        &sail.wing,
+        |p: Option<sailtrim_physics::geometry::ProfilePolar>| {
+            p.map(|p| Polar {
+                cd0: p.cd0,
+                cd2: p.cd2,
+            })
+        },
+    );
     Geometry {
         parametric: Some(Parametric {
             wing: Wing {
-                span_m: 8.0,
-                root_chord_m: 1.6,
-                tip_chord_m: 1.0,
-                quarter_chord_sweep_deg: 0.0,
-                naca: Some("4412".into()),
-                tip_twist_deg: 0.0,
-                profile_polar: Some(Polar {
-                    cd0: 0.012,
-                    cd2: 0.0,
-                }),
-                chordwise_panels: 12,
-                spanwise_panels: 40,
+                span_m: w.span_m,
+                root_chord_m: w.root_chord_m,
+                tip_chord_m: w.tip_chord_m,
+                quarter_chord_sweep_deg: w.quarter_chord_sweep_rad.to_degrees(),
+                naca: Some(design::WING_NACA.into()),
+                tip_twist_deg: w.tip_twist_rad.to_degrees(),
+                profile_polar: polar(w.profile_polar),
+                chordwise_panels: w.chordwise_panels,
+                spanwise_panels: w.spanwise_panels,
             },
-            tail: Some(Tail {
-                span_m: 3.0,
-                chord_m: 0.8,
-                arm_m: 4.0,
-                spanwise_center_m: Some(4.0),
-                normal_offset_m: 0.0,
-                elevator_chord_fraction: 0.35,
+            // The tail is flat (no NACA designation).
+            tail: sail.tail.as_ref().map(|t| Tail {
+                span_m: t.span_m,
+                chord_m: t.chord_m,
+                arm_m: t.arm_m,
+                spanwise_center_m: Some(t.spanwise_center_m),
+                normal_offset_m: t.normal_offset_m,
+                elevator_chord_fraction: t.elevator_chord_fraction,
                 naca: None,
-                profile_polar: Some(Polar {
-                    cd0: 0.010,
-                    cd2: 0.0,
-                }),
-                chordwise_panels: 8,
-                spanwise_panels: 16,
+                profile_polar: polar(t.profile_polar),
+                chordwise_panels: t.chordwise_panels,
+                spanwise_panels: t.spanwise_panels,
             }),
         }),
         ..Geometry::default()
@@ -79,42 +69,31 @@ pub fn vlm_request() -> VlmRequest {
     }
 }
 
-/// Span, chords and the wing's leading edge at a spanwise station of the
-/// reference wing, for the centre of mass.
-fn reference_center_of_mass_m() -> [f64; 3] {
-    let (span, root, tip) = (8.0, 1.6, 1.0);
-    let y = 0.6 * span;
-    let chord = root + (tip - root) * y / span;
-    // Straight quarter-chord line at x = 0.25·root.
-    let leading_edge = 0.25 * root - 0.25 * chord;
-    [leading_edge + 0.3 * chord, y, 0.0]
-}
-
 /// The reference design as an analysis request.
 pub fn analysis_request() -> AnalysisRequest {
     AnalysisRequest {
         sail: Sail {
-            mass_kg: 50.0,
-            center_of_mass_m: reference_center_of_mass_m(),
-            tether_point_m: [0.25 * 1.6, 0.0, 0.0],
+            mass_kg: design::SAIL_MASS_KG,
+            center_of_mass_m: design::center_of_mass_m().into(),
+            tether_point_m: design::tether_point_m().into(),
             geometry: Some(sail_geometry()),
-            cl_max: 1.0,
-            section_cl_max: 1.2,
-            elevator_limit_deg: 20.0,
-            elevator_control: "elevator".into(),
+            cl_max: design::CL_MAX,
+            section_cl_max: design::SECTION_CL_MAX,
+            elevator_limit_deg: design::ELEVATOR_LIMIT_DEG,
+            elevator_control: design::ELEVATOR_CONTROL.into(),
             controls_deg: Default::default(),
             inertia_kg_m2: None,
             mass_avl: None,
         },
         balloon: Balloon {
             mass_kg: None,
-            float_altitude_m: Some(35_000.0),
+            float_altitude_m: Some(design::FLOAT_ALTITUDE_M),
             volume_m3: None,
-            radius_m: Some(50.0),
-            drag_coefficient: 0.47,
+            radius_m: Some(design::BALLOON_RADIUS_M),
+            drag_coefficient: design::BALLOON_DRAG_COEFFICIENT,
         },
         tether: Tether {
-            length_m: 15_000.0,
+            length_m: design::TETHER_LENGTH_M,
             linear_density_kg_m: 0.0,
             diameter_m: 0.0,
             normal_drag_coefficient: sailtrim_physics::tether::Cable::DEFAULT_NORMAL_DRAG,
@@ -123,22 +102,20 @@ pub fn analysis_request() -> AnalysisRequest {
             compare_massless: false,
         },
         wind: Wind {
-            // The linear shear of 10 m/s at 20 km to 30 m/s at 35 km, continued
-            // a kilometre beyond both so that the equilibrium stays inside the table.
-            profile: [19_000.0, 20_000.0, 35_000.0, 36_000.0]
+            profile: design::wind_rows()
                 .into_iter()
-                .map(|h| {
+                .map(|r| {
                     WindRow::Components(WindComponents {
-                        altitude_m: h,
-                        east_mps: 10.0 + 20.0 * (h - 20_000.0) / 15_000.0,
-                        north_mps: 0.0,
+                        altitude_m: r.altitude_m,
+                        east_mps: r.east_mps,
+                        north_mps: r.north_mps,
                     })
                 })
                 .collect(),
         },
         control: Control {
             mode: ControlMode::Cl,
-            value: Some(0.8),
+            value: Some(design::CONTROL_CL),
             variable: None,
         },
         aero_model: None,
@@ -184,5 +161,46 @@ pub fn sweep_request() -> crate::wire::sweep::SweepRequest {
         ],
         output: crate::wire::sweep::SweepOutput::Summary,
         estimate: false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wire::convert::AnalysisLimits;
+    use sailtrim_physics::analysis::analyze;
+    use sailtrim_physics::equilibrium::ControlMode as Mode;
+    use sailtrim_physics::equilibrium::SailAero;
+
+    /// The request is the physics crate's reference design, not a copy of
+    /// it: converted, it is the same problem, and analysed, the same answer.
+    #[test]
+    fn the_example_request_converts_to_the_physics_reference_problem() {
+        let converted = analysis_request()
+            .to_problem(&AnalysisLimits::default())
+            .expect("valid");
+        let ours = &converted.problem;
+        let theirs = design::problem(Mode::LiftCoefficient(design::CONTROL_CL)).expect("builds");
+        assert_eq!(ours.sail, theirs.sail);
+        assert_eq!(ours.balloon, theirs.balloon);
+        assert_eq!(ours.tether_length_m, theirs.tether_length_m);
+        assert_eq!(ours.wind.rows(), theirs.wind.rows());
+        assert_eq!(ours.control, theirs.control);
+        let (SailAero::Lattice(a), SailAero::Lattice(b)) = (&ours.aero, &theirs.aero) else {
+            panic!("both are lattices");
+        };
+        assert_eq!(
+            a.system.lattice().panels.len(),
+            b.system.lattice().panels.len()
+        );
+        assert_eq!(a.center_of_mass_m, b.center_of_mass_m);
+        let (x, y) = (
+            analyze(ours, &converted.options).expect("converges"),
+            analyze(&theirs, &converted.options).expect("converges"),
+        );
+        let (s, t) = (&x.equilibrium.state, &y.equilibrium.state);
+        assert_eq!(s.theta_rad, t.theta_rad);
+        assert_eq!(s.elevator_rad, t.elevator_rad);
+        assert_eq!(s.tension_on_balloon_n, t.tension_on_balloon_n);
     }
 }

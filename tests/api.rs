@@ -11,9 +11,7 @@ use tower::ServiceExt;
 
 use sailtrim::api::{AppState, Config, app};
 
-#[path = "api/fuzz.rs"]
 mod fuzz;
-#[path = "api/hardening.rs"]
 mod hardening;
 
 /// An edit of the reference request.

@@ -747,3 +747,83 @@ fn the_commands_have_the_service_limits_and_flags_to_change_them() {
     assert!(err.contains("9600") && err.contains("4000"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Every number of two answers agrees to `rel` (relative, with a floor of 1
+/// for quantities that are zero in one of them); the rest is equal.
+fn assert_same_numbers(a: &Value, b: &Value, rel: f64, at: &str) {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap_or(0.0), y.as_f64().unwrap_or(0.0));
+            assert!(
+                (x - y).abs() <= rel * x.abs().max(y.abs()).max(1.0),
+                "{at}: {x} vs {y}"
+            );
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            assert_eq!(
+                x.keys().collect::<Vec<_>>(),
+                y.keys().collect::<Vec<_>>(),
+                "{at}"
+            );
+            for (k, v) in x {
+                assert_same_numbers(v, &y[k], rel, &format!("{at}/{k}"));
+            }
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}");
+            for (i, (p, q)) in x.iter().zip(y).enumerate() {
+                assert_same_numbers(p, q, rel, &format!("{at}/{i}"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
+}
+
+/// Issue 15: a forecast's wind as CSV, speed and meteorological direction
+/// (270°: from the west), gives the analysis of the same wind as east/north
+/// components to 1e-12; a bad table is refused naming its line and column.
+#[test]
+fn analyze_takes_the_wind_as_a_csv_of_speed_and_direction() {
+    let dir = std::env::temp_dir().join(format!("sailtrim-cli-wind-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    // The reference wind: 10 m/s at 20 km to 30 m/s at 35 km towards the
+    // east, a kilometre beyond both ends (src/reference.rs).
+    let mut text = String::from(
+        "# the reference shear as a sounding gives it\naltitude_m,speed_mps,direction_deg\n",
+    );
+    for h in [19_000.0f64, 20_000.0, 35_000.0, 36_000.0] {
+        let speed = 10.0 + 20.0 * (h - 20_000.0) / 15_000.0;
+        text.push_str(&format!("{h},{speed},270\n"));
+    }
+    let wind = dir.join("west.csv");
+    std::fs::write(&wind, &text).expect("write the table");
+    let wind = wind.to_string_lossy().into_owned();
+    let by_components = json(&sailtrim(&["analyze"], None));
+    let by_csv = json(&sailtrim(&["analyze", "--wind", &wind], None));
+    assert_same_numbers(&by_components, &by_csv, 1e-12, "");
+
+    let bad = dir.join("bad.csv");
+    std::fs::write(
+        &bad,
+        "altitude_m,speed_mps,direction_deg\n20000,10,270\n35000,fast,270\n",
+    )
+    .expect("write the table");
+    let bad = bad.to_string_lossy().into_owned();
+    fails_with(
+        &sailtrim(&["analyze", "--wind", &bad], None),
+        &["line 3", "`speed_mps` must be a number", "bad.csv"],
+    );
+    // The rows are the request's: their rules are the JSON rows' rules.
+    let falling = dir.join("falling.csv");
+    std::fs::write(
+        &falling,
+        "altitude_m,east_mps,north_mps\n35000,30,0\n20000,10,0\n",
+    )
+    .expect("write the table");
+    let falling = falling.to_string_lossy().into_owned();
+    fails_with(
+        &sailtrim(&["analyze", "--wind", &falling], None),
+        &["/wind/profile/1/altitude_m"],
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

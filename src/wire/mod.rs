@@ -21,6 +21,7 @@ pub mod sweep;
 pub mod table;
 pub mod vlm;
 pub mod warning;
+pub mod wind_csv;
 
 use serde::de::DeserializeOwned;
 

@@ -9,9 +9,6 @@
 //! Issue 13 asks for `analysis_with_modes / plain_analysis ≤ 1.5`; the
 //! ratio is measured within one run (the machine is shared).
 
-#[path = "../tests/common/mod.rs"]
-mod common;
-
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
@@ -20,6 +17,7 @@ use sailtrim_physics::dynamics::{
     self, DynamicsOptions, InertiaInput, Perturbation, SimulationInput,
 };
 use sailtrim_physics::equilibrium::{ControlMode, SolverOptions, stability};
+use sailtrim_physics::reference;
 
 fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("dynamics");
@@ -28,21 +26,23 @@ fn benches(c: &mut Criterion) {
     let options = DynamicsOptions::default();
     group.bench_function("plain_analysis", |b| {
         b.iter(|| {
-            let p = common::reference_problem(ControlMode::LiftCoefficient(0.8));
+            let p = reference::problem(ControlMode::LiftCoefficient(0.8))
+                .expect("the reference design");
             let eq = p.solve(&SolverOptions::default()).expect("trim");
             black_box(stability::analyze(&p, &eq).expect("stability"))
         })
     });
     group.bench_function("analysis_with_modes", |b| {
         b.iter(|| {
-            let p = common::reference_problem(ControlMode::LiftCoefficient(0.8));
+            let p = reference::problem(ControlMode::LiftCoefficient(0.8))
+                .expect("the reference design");
             let eq = p.solve(&SolverOptions::default()).expect("trim");
             let st = stability::analyze(&p, &eq).expect("stability");
             let m = dynamics::modes(&p, &eq, &InertiaInput::Estimate, &options).expect("modes");
             black_box((st, m))
         })
     });
-    let p = common::reference_problem(ControlMode::LiftCoefficient(0.8));
+    let p = reference::problem(ControlMode::LiftCoefficient(0.8)).expect("the reference design");
     let eq = p.solve(&SolverOptions::default()).expect("trim");
     group.bench_function("modes_only", |b| {
         b.iter(|| {

@@ -5,13 +5,11 @@
 //! docs/studies chapter). Run with
 //! `cargo run --release -p sailtrim-physics --example dynamics_study`.
 
-#[path = "../tests/common/mod.rs"]
-mod common;
-
 use sailtrim_physics::Vec3;
 use sailtrim_physics::dynamics::{self, DynamicsOptions, InertiaInput, Modes};
 use sailtrim_physics::equilibrium::stability;
 use sailtrim_physics::equilibrium::{ControlMode, Problem, SailAero, SolverOptions};
+use sailtrim_physics::reference;
 
 fn print_modes(m: &Modes) {
     println!(
@@ -55,7 +53,7 @@ fn with_points(mut p: Problem, tether: Vec3, cm: Vec3) -> Problem {
 }
 
 fn main() {
-    let base = common::reference_problem(ControlMode::LiftCoefficient(0.8));
+    let base = reference::problem(ControlMode::LiftCoefficient(0.8)).expect("the reference design");
     let eq = base
         .solve(&SolverOptions::default())
         .expect("reference trim");

@@ -15,6 +15,7 @@ pub mod dynamics;
 pub mod equilibrium;
 pub mod frames;
 pub mod geometry;
+pub mod reference;
 pub mod tether;
 pub mod vector;
 pub mod vlm;

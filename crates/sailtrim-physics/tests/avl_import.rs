@@ -10,7 +10,6 @@ use sailtrim_physics::Vec3;
 use sailtrim_physics::geometry::avl::{AvlError, AvlFile, parse_avl};
 use sailtrim_physics::geometry::{Camber, GeometryError, Spacing};
 
-#[path = "avl_import/issue12.rs"]
 mod issue12;
 
 fn data(name: &str) -> String {

@@ -24,8 +24,7 @@ use sailtrim_physics::geometry::{Camber, GeometryLimits};
 use sailtrim_physics::vector::Vec2;
 use sailtrim_physics::vlm::VlmSystem;
 
-mod common;
-use common::{reference_problem, shear_wind};
+use crate::common::{self, reference_problem, shear_wind};
 
 const GLIDER_AVL: &str = include_str!("data/dynamics/glider.avl");
 const GLIDER_MASS: &str = include_str!("data/dynamics/glider.mass");

@@ -24,8 +24,7 @@ use sailtrim_physics::vlm::VlmSystem;
 // Helpers
 // ---------------------------------------------------------------------------
 
-mod common;
-use common::{reference_problem, shear_wind, sphere_volume};
+use crate::common::{reference_problem, shear_wind, sphere_volume};
 
 /// One point of the α sweep: (α, CL, guidance, θx, tension, δe).
 type SweepPoint = (f64, f64, f64, f64, f64, f64);

@@ -21,8 +21,7 @@ use sailtrim_physics::equilibrium::{
 // Helpers
 // ---------------------------------------------------------------------------
 
-mod common;
-use common::{reference_problem, shear_wind};
+use crate::common::{reference_problem, shear_wind};
 
 /// The reference design with `mass_kg` and every limit lifted far beyond
 /// what the 30° α range reaches (CL_max 3, section 4, elevator ±40°).

@@ -1,0 +1,13 @@
+//! The physics crate's integration tests, one binary with a module per
+//! model; `common` builds the reference problem they share.
+
+mod common;
+
+mod atmosphere;
+mod avl_import;
+mod closed_form;
+mod dynamics;
+mod equilibrium;
+mod optimum;
+mod vlm;
+mod vlm_budget;
