@@ -24,7 +24,7 @@ use sailtrim_physics::geometry::{Camber, GeometryLimits};
 use sailtrim_physics::vector::Vec2;
 use sailtrim_physics::vlm::VlmSystem;
 
-use crate::common::{self, reference_problem, shear_wind};
+use crate::common::{self, reference_problem};
 
 const GLIDER_AVL: &str = include_str!("data/dynamics/glider.avl");
 const GLIDER_MASS: &str = include_str!("data/dynamics/glider.mass");
@@ -503,7 +503,7 @@ fn rotating_the_wind_direction_leaves_the_modes_unchanged() {
     .unwrap();
     let (s, c) = 50f64.to_radians().sin_cos();
     let mut q = p.clone();
-    q.wind = shear_wind([c, s], 10.0, 30.0);
+    q.wind = common::reference_wind_towards([c, s]);
     let eq_q = q.solve(&SolverOptions::default()).unwrap();
     let turned = dynamics::modes(
         &q,

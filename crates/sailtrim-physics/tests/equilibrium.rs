@@ -24,7 +24,7 @@ use sailtrim_physics::vlm::VlmSystem;
 // Helpers
 // ---------------------------------------------------------------------------
 
-use crate::common::{reference_problem, shear_wind, sphere_volume};
+use crate::common::{reference_problem, reference_wind_towards, shear_wind, sphere_volume};
 
 /// One point of the α sweep: (α, CL, guidance, θx, tension, δe).
 type SweepPoint = (f64, f64, f64, f64, f64, f64);
@@ -631,7 +631,7 @@ fn wind_towards_the_west_or_the_north_gives_the_same_answer_turned_with_it() {
         ([0.0, 1.0], [[0.0, -1.0], [1.0, 0.0]]),
     ] {
         let mut p = reference_problem(ControlMode::LiftCoefficient(0.8));
-        p.wind = shear_wind(heading, 10.0, 30.0);
+        p.wind = reference_wind_towards(heading);
         let turned = solve(&p);
         let w = &turned.state;
         let (a, b) = (o_components(e), o_components(w));

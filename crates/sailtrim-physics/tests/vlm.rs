@@ -1468,35 +1468,16 @@ fn num(v: &serde_json::Value, path: &str) -> f64 {
         .unwrap_or_else(|| panic!("reference.json has no number at {path}"))
 }
 
-/// `sail_reference.avl` as a parametric sail: the wing's quarter-chord line
+/// `sail_reference.avl` as a parametric sail (the reference design's): the wing's quarter-chord line
 /// is straight and unswept, the tail a flat rectangle with a 35 % elevator;
 /// AVL's Cref 1.3 replaces the wing's mean aerodynamic chord (1.3231).
 fn avl_sail_reference() -> Geometry {
-    let sail = ParametricSail {
-        wing: WingParams {
-            span_m: 8.0,
-            root_chord_m: 1.6,
-            tip_chord_m: 1.0,
-            quarter_chord_sweep_rad: 0.0,
-            camber: Camber::naca("4412").unwrap(),
-            tip_twist_rad: 0.0,
-            profile_polar: None,
-            chordwise_panels: 12,
-            spanwise_panels: 40,
-        },
-        tail: Some(TailParams {
-            span_m: 3.0,
-            chord_m: 0.8,
-            arm_m: 4.0,
-            spanwise_center_m: 4.0,
-            normal_offset_m: 0.0,
-            elevator_chord_fraction: 0.35,
-            camber: Camber::FlatPlate,
-            profile_polar: None,
-            chordwise_panels: 8,
-            spanwise_panels: 16,
-        }),
-    };
+    // The reference design's sail, without the profile drag AVL's file lacks.
+    let mut sail = sailtrim_physics::reference::sail();
+    sail.wing.profile_polar = None;
+    if let Some(tail) = sail.tail.as_mut() {
+        tail.profile_polar = None;
+    }
     let mut g = sail.to_geometry().unwrap();
     assert_eq!(g.reference.area_m2, 10.4);
     g.reference.chord_m = 1.3;

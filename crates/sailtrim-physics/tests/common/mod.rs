@@ -32,6 +32,20 @@ pub fn shear_wind(heading: [f64; 2], low: f64, high: f64) -> WindProfile {
     .unwrap()
 }
 
+/// The reference design's wind table turned to blow towards `heading`
+/// (east, north; unit): `[1, 0]` gives the reference table itself.
+pub fn reference_wind_towards(heading: [f64; 2]) -> WindProfile {
+    let rows: Vec<WindRow> = reference::wind_rows()
+        .into_iter()
+        .map(|r| WindRow {
+            altitude_m: r.altitude_m,
+            east_mps: r.east_mps * heading[0],
+            north_mps: r.east_mps * heading[1],
+        })
+        .collect();
+    WindProfile::new(rows, 100).unwrap()
+}
+
 pub fn sphere_volume(radius_m: f64) -> f64 {
     4.0 / 3.0 * std::f64::consts::PI * radius_m.powi(3)
 }
