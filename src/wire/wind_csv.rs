@@ -14,12 +14,13 @@ use super::request::{Wind, WindComponents, WindRow, WindSpeedDirection};
 const COMPONENTS: [&str; 3] = ["altitude_m", "east_mps", "north_mps"];
 const SPEED_DIRECTION: [&str; 3] = ["altitude_m", "speed_mps", "direction_deg"];
 
-/// The wind table of `text`; `name` (the file's name, or the flag) prefixes
-/// every error, which names the line and the column.
+/// The wind table of `text`; `name` (the flag and the file) is every
+/// error's pointer, and the message names the line and the column.
 pub fn wind_from_csv(text: &str, name: &str) -> Result<Wind, InputError> {
-    let fail = |line: Option<u64>, message: String| {
-        let at = line.map_or(String::new(), |l| format!(" line {l}"));
-        InputError::field(name, format!("{name}{at}: {message}"))
+    // The flag and file are the error's pointer, so the message starts at the line.
+    let fail = |line: Option<u64>, message: String| match line {
+        Some(l) => InputError::field(name, format!("line {l}: {message}")),
+        None => InputError::field(name, message),
     };
     let header_line = text
         .lines()
@@ -113,7 +114,7 @@ mod tests {
 
     fn message(e: InputError) -> String {
         match e {
-            InputError::Invalid(f) => f[0].message.clone(),
+            InputError::Invalid(f) => format!("{}: {}", f[0].pointer, f[0].message),
             InputError::Malformed(m) => m,
         }
     }
