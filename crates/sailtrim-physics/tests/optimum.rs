@@ -665,3 +665,92 @@ fn when_every_scanned_setting_violates_a_limit_the_error_names_it() {
     }
     println!("{e}");
 }
+
+// ---------------------------------------------------------------------------
+// 5. The taut-tether limit is out of a straight line's reach
+// ---------------------------------------------------------------------------
+
+/// physics.md §6 ("The taut-tether limit"): with a straight massless line the balloon's vertical
+/// pull `t_u` cannot reach zero. The sail's horizontal pull equals the
+/// balloon's drag, so it points along the balloon's drift; drag ≥ 0 on the
+/// sail then needs `F_h·(w_sail − w_balloon) ≥ |F_h|·|drift| > 0`: the sail
+/// pulls along the shear. `t_u → 0` would put the sail at the balloon's
+/// altitude, where the shear is zero: no pull, no drag on the balloon, no
+/// relative wind, and no lift to carry the sail's weight. This checks each
+/// step of that argument on every converged equilibrium of fine sweeps of
+/// light sails whose centre of mass sits near the tip (7.6 m of the 8 m span,
+/// about twice the centre of lift's distance from the root: where the 2-D
+/// closed form, with the wind fixed, has the taut-tether limit bind, eq
+/// 3.6–3.7) and that the search never reports it.
+#[test]
+fn a_straight_line_never_goes_slack_the_sail_climbs_out_of_the_shear_first() {
+    for mass_kg in [1.0, 5.0] {
+        let mut p = unlimited(mass_kg);
+        let cm = Vec3::new(0.5, 7.6, 0.0);
+        p.sail.center_of_mass_m = cm;
+        if let sailtrim_physics::equilibrium::SailAero::Lattice(l) = &mut p.aero {
+            l.center_of_mass_m = cm;
+        }
+        let sweep_points = sweep(&p, ControlVariable::LiftCoefficient, 150);
+        let mut converged = 0;
+        let mut closest = f64::INFINITY;
+        let mut max_tether_deg: f64 = 0.0;
+        let mut previous: Option<State> = None;
+        for point in &sweep_points {
+            assert!(
+                !point.violated.contains(&Binding::TautTether),
+                "{mass_kg} kg: slack at CL {}",
+                point.x
+            );
+            let mut q = p.clone();
+            q.control = ControlMode::LiftCoefficient(point.x);
+            let solved = match &previous {
+                Some(s) => q.solve_from(&options(), s),
+                None => q.solve(&options()),
+            };
+            let Ok(eq) = solved else { continue };
+            let s = eq.state;
+            converged += 1;
+            let w = s.sail_weight_n;
+            let t_u = s.tension_on_balloon_n.z;
+            let f = s.aero_force_enu_n;
+            assert!(t_u < 0.0 && s.sail_altitude_m < s.balloon_altitude_m);
+            assert!(
+                f.z < w,
+                "{mass_kg} kg, CL {}: lift {} ≥ weight {w}",
+                point.x,
+                f.z
+            );
+            // Drag ≥ 0: the aerodynamic force has no component against the
+            // sail's relative wind (horizontal).
+            let u = s.sail_air_velocity_mps;
+            let (ux, uy) = (-u.x, -u.y);
+            let along = f.x * ux + f.y * uy;
+            assert!(along >= -1e-9 * f.norm() * ux.hypot(uy), "drag {along}");
+            // The sail pulls along the shear, at least by |F_h|·|drift|.
+            let shear = [
+                s.wind_sail_mps.x - s.wind_balloon_mps.x,
+                s.wind_sail_mps.y - s.wind_balloon_mps.y,
+            ];
+            let fh = f.x.hypot(f.y);
+            let pull = f.x * shear[0] + f.y * shear[1];
+            let bound = fh * s.drift_mps.x.hypot(s.drift_mps.y);
+            assert!(
+                pull >= bound * (1.0 - 1e-6) && bound > 0.0,
+                "{pull} < {bound}"
+            );
+            closest = closest.min(-t_u / w);
+            let tether = s.tension_on_balloon_n;
+            max_tether_deg = max_tether_deg.max(tether.x.hypot(tether.y).atan2(-t_u).to_degrees());
+            previous = Some(s);
+        }
+        println!(
+            "{mass_kg} kg: {converged} of {} converged; the balloon's least vertical pull {closest:.3} sail weights, tether at most {max_tether_deg:.2}° from vertical",
+            sweep_points.len()
+        );
+        assert!(converged > 100, "{converged}");
+        assert!(closest > 0.1, "{closest}");
+        let o = optimum(&p, ControlVariable::LiftCoefficient);
+        assert_ne!(o.binding, Binding::TautTether);
+    }
+}
