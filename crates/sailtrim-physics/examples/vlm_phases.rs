@@ -1,64 +1,97 @@
-//! Prints the time of each phase of a VLM analysis at 160, 960 and 2 880
-//! panels (rectangular AR 6 plate), a quick complement to the criterion benches.
+//! Prints the time of each phase of a VLM analysis — the reference sail
+//! (608 panels, one control) and a rectangular AR 6 plate at 160, 960 and
+//! 2 880 panels — the fastest of five builds each, a quick complement to the
+//! criterion benches. `cargo run --release -p sailtrim-physics --example vlm_phases`.
 
 use sailtrim_physics::Vec3;
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::{
     Camber, Geometry, GeometryLimits, Reference, Section, Spacing, Surface,
 };
-use sailtrim_physics::vlm::{Condition, VlmSystem};
+use sailtrim_physics::reference;
+use sailtrim_physics::vlm::{Condition, PhaseTimes, VlmSystem};
+
+/// A flat rectangular wing of span 6 m and chord 1 m, cosine-spaced both ways.
+fn rectangle(spanwise: usize, chordwise: usize) -> Geometry {
+    let section = |y: f64| Section {
+        leading_edge_m: Vec3::new(0.0, y, 0.0),
+        chord_m: 1.0,
+        twist_rad: 0.0,
+        camber: Camber::FlatPlate,
+        controls: vec![],
+        options: Default::default(),
+    };
+    Geometry {
+        surfaces: vec![Surface {
+            name: "wing".into(),
+            sections: vec![section(-3.0), section(3.0)],
+            chordwise_panels: chordwise,
+            chordwise_spacing: Spacing::Cosine,
+            spanwise_panels: spanwise,
+            spanwise_spacing: Spacing::Cosine,
+            mirror_y_m: None,
+            profile_polar: None,
+            options: Default::default(),
+        }],
+        reference: Reference {
+            area_m2: 6.0,
+            chord_m: 1.0,
+            span_m: 6.0,
+            point_m: Vec3::new(0.25, 0.0, 0.0),
+            cd_parasite: 0.0,
+        },
+    }
+}
 
 fn main() {
-    for (ns, nc) in [(20, 8), (60, 16), (120, 24)] {
-        let section = |y: f64| Section {
-            leading_edge_m: Vec3::new(0.0, y, 0.0),
-            chord_m: 1.0,
-            twist_rad: 0.0,
-            camber: Camber::FlatPlate,
-            controls: vec![],
-            options: Default::default(),
+    let cases = [
+        (
+            "reference sail",
+            reference::sail().to_geometry().expect("valid"),
+        ),
+        ("plate 20×8", rectangle(20, 8)),
+        ("plate 60×16", rectangle(60, 16)),
+        ("plate 120×24", rectangle(120, 24)),
+    ];
+    println!(
+        "| case | panels | units | mesh | assembly | LU | unit solves | induced + Trefftz | loads + derivatives | total (ms) |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for (name, g) in cases {
+        let mut best: Option<(f64, PhaseTimes, f64, usize, usize)> = None;
+        for _ in 0..5 {
+            let t = std::time::Instant::now();
+            let lattice = Lattice::new(&g, &GeometryLimits::default()).expect("valid");
+            let mesh = t.elapsed().as_secs_f64();
+            let n = lattice.panel_count();
+            let (system, times) = VlmSystem::with_times(lattice, 0.0).expect("regular");
+            let t = std::time::Instant::now();
+            let c = Condition {
+                alpha_rad: 5f64.to_radians(),
+                controls_rad: vec![0.0; system.lattice().controls.len()],
+                ..Condition::default()
+            };
+            let r = system.evaluate_with_derivatives(&c).expect("ok");
+            std::hint::black_box(r.coefficients().cl);
+            let eval = t.elapsed().as_secs_f64();
+            let total = mesh + times.kernels_s() + times.factorization_s + times.unit_solves_s;
+            if best.as_ref().is_none_or(|b| total + eval < b.0 + b.2) {
+                best = Some((total, times, eval, n, system.unit_count()));
+            }
+        }
+        let Some((total, t, eval, n, units)) = best else {
+            continue;
         };
-        let g = Geometry {
-            surfaces: vec![Surface {
-                name: "wing".into(),
-                sections: vec![section(-3.0), section(3.0)],
-                chordwise_panels: nc,
-                chordwise_spacing: Spacing::Cosine,
-                spanwise_panels: ns,
-                spanwise_spacing: Spacing::Cosine,
-                mirror_y_m: None,
-                profile_polar: None,
-                options: Default::default(),
-            }],
-            reference: Reference {
-                area_m2: 6.0,
-                chord_m: 1.0,
-                span_m: 6.0,
-                point_m: Vec3::new(0.25, 0.0, 0.0),
-                cd_parasite: 0.0,
-            },
-        };
-        let t = std::time::Instant::now();
-        let lattice = Lattice::new(&g, &GeometryLimits::default()).expect("valid");
-        let mesh = t.elapsed().as_secs_f64();
-        let (system, times) = VlmSystem::with_times(lattice, 0.0).expect("regular");
-        let t = std::time::Instant::now();
-        let c = Condition {
-            alpha_rad: 5f64.to_radians(),
-            ..Condition::default()
-        };
-        let r = system.evaluate_with_derivatives(&c).expect("ok");
-        let eval = t.elapsed().as_secs_f64();
+        let mesh = total - t.kernels_s() - t.factorization_s - t.unit_solves_s;
         println!(
-            "{:5} panels: mesh {:.2} ms, assembly {:.2} ms, LU {:.2} ms, unit solves {:.2} ms, induced+trefftz {:.2} ms, loads+derivatives {:.3} ms (CL {:.5})",
-            ns * nc,
+            "| {name} | {n} | {units} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.3} | {:.2} |",
             mesh * 1e3,
-            times.assembly_s * 1e3,
-            times.factorization_s * 1e3,
-            times.unit_solves_s * 1e3,
-            times.induced_s * 1e3,
+            t.assembly_s * 1e3,
+            t.factorization_s * 1e3,
+            t.unit_solves_s * 1e3,
+            t.induced_s * 1e3,
             eval * 1e3,
-            r.coefficients().cl
+            (total + eval) * 1e3,
         );
     }
 }

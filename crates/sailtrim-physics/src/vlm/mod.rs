@@ -19,6 +19,7 @@
 mod evaluate;
 pub mod kernel;
 mod rows;
+mod rows_v4;
 mod system;
 
 pub use evaluate::{AeroResult, Coefficients, Derivatives, Sensitivity, StripLoad};

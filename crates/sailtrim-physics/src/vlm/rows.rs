@@ -19,7 +19,7 @@ use super::kernel::ON_LINE;
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 
-const INV_FOUR_PI: f64 = 1.0 / (4.0 * std::f64::consts::PI);
+pub(super) const INV_FOUR_PI: f64 = 1.0 / (4.0 * std::f64::consts::PI);
 
 /// All horseshoes of a lattice in Prandtl–Glauert coordinates (x / β).
 #[derive(Debug, Clone)]
@@ -109,10 +109,7 @@ impl Horseshoes {
         let n = [normal.x * self.inv_beta, normal.y, normal.z];
         self.each_component(p, own, |kernel| {
             let r = kernel.range.clone();
-            self.arch.dispatch(Rows {
-                kernel,
-                out: Out::Normal(n, &mut out[r]),
-            })
+            self.row(kernel, Out::Normal(n, &mut out[r]))
         });
     }
 
@@ -121,14 +118,20 @@ impl Horseshoes {
         let [u, v, w] = out;
         self.each_component(p, own, |kernel| {
             let r = kernel.range.clone();
-            self.arch.dispatch(Rows {
-                kernel,
-                out: Out::Velocity(
-                    self.inv_beta,
-                    [&mut u[r.clone()], &mut v[r.clone()], &mut w[r]],
-                ),
-            })
+            let out = [&mut u[r.clone()], &mut v[r.clone()], &mut w[r]];
+            self.row(kernel, Out::Velocity(self.inv_beta, out))
         });
+    }
+
+    /// One kernel's row: in explicit AVX-512 where the processor has it
+    /// (`rows_v4`, no divider), else vectorised by the compiler for the
+    /// instruction set dispatched to.
+    fn row(&self, kernel: Kernel<'_>, out: Out<'_>) {
+        #[cfg(target_arch = "x86_64")]
+        if let Arch::V4(simd) = self.arch {
+            return super::rows_v4::rows(simd, kernel, out);
+        }
+        self.arch.dispatch(Rows { kernel, out })
     }
 
     fn each_component(&self, p: Vec3, own: usize, mut run: impl FnMut(Kernel<'_>)) {
@@ -167,17 +170,17 @@ impl Horseshoes {
 }
 
 /// The horseshoes of one component seen from one point.
-struct Kernel<'a> {
-    p: [f64; 3],
-    a: [&'a [f64]; 3],
-    b: [&'a [f64]; 3],
-    form: Form<'a>,
-    range: std::ops::Range<usize>,
+pub(super) struct Kernel<'a> {
+    pub(super) p: [f64; 3],
+    pub(super) a: [&'a [f64]; 3],
+    pub(super) b: [&'a [f64]; 3],
+    pub(super) form: Form<'a>,
+    pub(super) range: std::ops::Range<usize>,
 }
 
 /// The point's own surface (no core, on-line tolerances) or another's (AVL's core).
 #[derive(Clone, Copy)]
-enum Form<'a> {
+pub(super) enum Form<'a> {
     Exact {
         eps2: &'a [f64],
         cross_eps: &'a [f64],
@@ -189,7 +192,7 @@ enum Form<'a> {
 
 /// What a row writes: the normal wash with the (x-scaled) normal, or the
 /// three components with the x-velocity scale 1/β.
-enum Out<'a> {
+pub(super) enum Out<'a> {
     Normal([f64; 3], &'a mut [f64]),
     Velocity(f64, [&'a mut [f64]; 3]),
 }
@@ -251,7 +254,7 @@ impl WithSimd for Rows<'_> {
 
 /// [`super::kernel::horseshoe`] for horseshoe `j` (times 4π, x unscaled).
 #[inline(always)]
-fn exact(
+pub(super) fn exact(
     p: [f64; 3],
     a: [&[f64]; 3],
     b: [&[f64]; 3],
@@ -307,7 +310,7 @@ fn exact(
 
 /// [`super::kernel::horseshoe_cored`] for horseshoe `j` (x unscaled).
 #[inline(always)]
-fn cored(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], c4: f64, j: usize) -> [f64; 3] {
+pub(super) fn cored(p: [f64; 3], a: [&[f64]; 3], b: [&[f64]; 3], c4: f64, j: usize) -> [f64; 3] {
     let (rax, ray, raz) = (p[0] - a[0][j], p[1] - a[1][j], p[2] - a[2][j]);
     let (rbx, rby, rbz) = (p[0] - b[0][j], p[1] - b[1][j], p[2] - b[2][j]);
     let asq = rax * rax + ray * ray + raz * raz;

@@ -17,6 +17,7 @@
 //! columns and on the trailing update) so that the budget is checked between
 //! blocks; the kernels check it every few rows.
 
+use std::cell::RefCell;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
@@ -172,7 +173,7 @@ impl VlmSystem {
         let rotation_center = lattice.reference.point_m;
         let mut rhs = unit_right_hand_sides(&lattice, rotation_center);
         lu.solve_transposed(&mut rhs);
-        drop(lu);
+        spare_matrix::give_back(lu.factors);
         let n = lattice.panel_count();
         let units = rhs.ncols();
         let mut gamma = vec![0.0; units * n];
@@ -251,7 +252,8 @@ fn influence_matrix(
     let n = panels.len();
     // Row i of A (the normal wash at control point i) is column i of Aᵀ,
     // contiguous in faer's column-major storage: the system keeps Aᵀ.
-    let mut at = Mat::<f64>::zeros(n, n);
+    // Every entry is written below, so a spare matrix needs no clearing.
+    let mut at = spare_matrix::take(n);
     for (i, p) in panels.iter().enumerate() {
         if i % ROWS_PER_CHECK == 0 {
             budget.check()?;
@@ -267,6 +269,41 @@ fn influence_matrix(
         horseshoes.normal_wash(p.control_point, p.normal, own[i], at.col_as_slice_mut(i));
     }
     Ok(at)
+}
+
+/// The storage of the last influence matrix this thread factored, kept for
+/// the next: a sweep builds one system after another, and a fresh N² matrix
+/// costs its first touch (a page fault and the kernel's clearing per 4 KiB:
+/// at 608 panels about 700 faults, a fifth of the assembly's time).
+mod spare_matrix {
+    use super::{Mat, RefCell};
+
+    /// Larger matrices (over about 2 000 panels) are given back to the
+    /// allocator: a worker thread keeps at most this much.
+    const MAX_BYTES: usize = 32 << 20;
+
+    thread_local! {
+        static SPARE: RefCell<Option<Mat<f64>>> = const { RefCell::new(None) };
+    }
+
+    /// An `n × n` matrix, with the spare's storage when there is one; its
+    /// entries are unspecified (zero, or what the last system left).
+    pub(super) fn take(n: usize) -> Mat<f64> {
+        match SPARE.with(|s| s.borrow_mut().take()) {
+            Some(mut m) => {
+                m.resize_with(n, n, |_, _| 0.0);
+                m
+            }
+            None => Mat::zeros(n, n),
+        }
+    }
+
+    /// Keeps `m`'s storage for the next [`take`] on this thread.
+    pub(super) fn give_back(m: Mat<f64>) {
+        if m.nrows() * m.ncols() * std::mem::size_of::<f64>() <= MAX_BYTES {
+            SPARE.with(|s| *s.borrow_mut() = Some(m));
+        }
+    }
 }
 
 /// The strip of panel `i` if `i` is the trailing-edge panel of a strip that
