@@ -13,6 +13,7 @@
 //! 3.52 `aero.f`, SFFORC, the block after "Add h.v. forces from the parts of
 //! trailing legs which lie on the surface").
 
+use super::bilinear::{Bilinear, PanelSums};
 use super::system::{BASE_UNITS, VlmSystem};
 use super::{Condition, VlmError};
 use crate::vector::Vec3;
@@ -259,9 +260,23 @@ impl VlmSystem {
     fn run(&self, condition: &Condition, with_derivatives: bool) -> Result<AeroResult, VlmError> {
         self.check(condition)?;
         let inputs = self.inputs(condition);
-        let field = self.field(&inputs.coef);
-        let (loads, strips) = self.loads(&inputs, &field);
-        let derivatives = with_derivatives.then(|| self.derivatives(condition, &inputs, &field));
+        // The derivatives need the panel field; the loads alone come from
+        // the bilinear forms (the same sums, in O(U²)).
+        let (sums, strip_gamma, trefftz, derivatives) = if with_derivatives {
+            let field = self.field(&inputs.coef);
+            let sums = self.panel_sums(&inputs, &field);
+            let derivatives = self.derivatives(condition, &inputs, &field);
+            let g = &field.strip_gamma;
+            let trefftz = self.trefftz_drag_per_q(g, g);
+            (sums, field.strip_gamma, trefftz, Some(derivatives))
+        } else {
+            let b = self.bilinear.get_or_init(|| Bilinear::of(self));
+            let strips = self.lattice.strips.len();
+            let sums = b.panel_sums(&inputs.coef, self.trailing_leg_forces, strips);
+            let trefftz = b.trefftz_drag_per_q(&inputs.coef);
+            (sums, b.strip_gamma(&inputs.coef), trefftz, None)
+        };
+        let (loads, strips) = self.loads(&inputs, &sums, &strip_gamma, trefftz);
         let c = &loads.coefficients;
         let r = &self.lattice.reference;
         let aspect_ratio = r.span_m * r.span_m / r.area_m2;
@@ -272,7 +287,7 @@ impl VlmSystem {
             if !strip.counts_loads {
                 continue;
             }
-            let g = field.strip_gamma[s] / (Q * r.area_m2);
+            let g = strip_gamma[s] / (Q * r.area_m2);
             lift_ff += g * (strip.trefftz_b[0] - strip.trefftz_a[0]);
             side_ff -= g * (strip.trefftz_b[1] - strip.trefftz_a[1]);
         }
@@ -369,7 +384,7 @@ impl VlmSystem {
     }
 
     /// Trefftz-plane induced drag per q·(unit V, ρ): `−½ Σ Γ_s w_s Δs_s / q`.
-    fn trefftz_drag_per_q(&self, gamma_a: &[f64], gamma_b: &[f64]) -> f64 {
+    pub(super) fn trefftz_drag_per_q(&self, gamma_a: &[f64], gamma_b: &[f64]) -> f64 {
         let ns = gamma_a.len();
         let mut d = 0.0;
         for (s, strip) in self.lattice.strips.iter().enumerate() {
@@ -436,7 +451,9 @@ impl VlmSystem {
         Q * r.area_m2 * r.cd_parasite
     }
 
-    fn loads(&self, inputs: &Inputs, field: &Field) -> (Sensitivity, Vec<StripLoad>) {
+    /// The panels' Kutta–Joukowski force and moment (and the trailing legs',
+    /// when on) from the field: the sums that [`Bilinear`] forms directly.
+    fn panel_sums(&self, inputs: &Inputs, field: &Field) -> PanelSums {
         let lattice = &self.lattice;
         let center = self.rotation_center;
         let mut force = Vec3::zeros();
@@ -461,11 +478,32 @@ impl VlmSystem {
                 moment += m;
             }
         }
+        PanelSums {
+            force,
+            moment,
+            strip_force,
+        }
+    }
+
+    fn loads(
+        &self,
+        inputs: &Inputs,
+        sums: &PanelSums,
+        strip_gamma: &[f64],
+        trefftz_drag_per_q: f64,
+    ) -> (Sensitivity, Vec<StripLoad>) {
+        let lattice = &self.lattice;
+        let center = self.rotation_center;
+        let PanelSums {
+            mut force,
+            mut moment,
+            ref strip_force,
+        } = *sums;
         let near_field_drag = force.dot(&inputs.freestream);
         let mut strips = Vec::with_capacity(lattice.strips.len());
         let mut profile_drag = 0.0;
         for (s, strip) in lattice.strips.iter().enumerate() {
-            let g = field.strip_gamma[s];
+            let g = strip_gamma[s];
             let cl = 2.0 * g / strip.chord_m;
             let mut cd = strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl);
             if let Some(v) = strip.cd_cl.filter(|_| strip.counts_loads) {
@@ -495,7 +533,7 @@ impl VlmSystem {
                 cd_profile: cd,
             });
         }
-        let induced_drag = self.trefftz_drag_per_q(&field.strip_gamma, &field.strip_gamma) * Q;
+        let induced_drag = trefftz_drag_per_q * Q;
         let applied = force;
         let total = force
             + inputs.freestream * (induced_drag - near_field_drag)

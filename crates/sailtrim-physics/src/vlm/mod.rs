@@ -16,6 +16,7 @@
 //! - control deflections in radians, positive by the right-hand rule about
 //!   the hinge axis (see [`crate::geometry`]).
 
+mod bilinear;
 mod evaluate;
 pub mod kernel;
 mod rows;

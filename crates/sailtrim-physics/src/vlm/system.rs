@@ -58,6 +58,9 @@ pub struct VlmSystem {
     /// Whether the loads include the forces on the trailing legs' stretch
     /// over the surface (AVL's `LTRFORCE`; see `VlmSystem::with_trailing_leg_forces`).
     pub(crate) trailing_leg_forces: bool,
+    /// The loads' panel sums as bilinear forms, formed at the first
+    /// evaluation without derivatives (`bilinear.rs`).
+    pub(crate) bilinear: std::sync::OnceLock<super::bilinear::Bilinear>,
 }
 
 /// Timings of the phases of [`VlmSystem::new`], for benches and logs.
@@ -206,6 +209,7 @@ impl VlmSystem {
                 bound_vectors,
                 trefftz,
                 trailing_leg_forces: false,
+                bilinear: std::sync::OnceLock::new(),
             },
             times,
         ))

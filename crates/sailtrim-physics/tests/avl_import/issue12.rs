@@ -264,3 +264,83 @@ fn a_flying_wing_with_winglets_matches_avl_without_its_body() {
 fn a_canard_on_a_symmetry_plane_matches_avl_without_its_body() {
     compare("a3_canard.avl", 1e-4);
 }
+
+/// The loads without derivatives come from the bilinear forms of the unit
+/// solutions (`vlm/bilinear.rs`), the ones with derivatives from the panel
+/// loop: the two must agree on every file here — NOLOAD strips, CDCL
+/// polars, NOWAKE, several components — at conditions with sideslip, body
+/// rates and deflected controls, with AVL's trailing-leg forces off and on.
+#[test]
+fn the_loads_from_the_bilinear_forms_equal_the_panel_sums_on_every_file() {
+    let mut files: Vec<_> = std::fs::read_dir(dir())
+        .expect("data folder")
+        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+        .filter(|n| n.ends_with(".avl"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 10, "{files:?}");
+    let mut worst: f64 = 0.0;
+    for name in &files {
+        let file = parse_case(name);
+        let lattice = Lattice::new(&file.geometry, &GeometryLimits::default()).expect("lattice");
+        let controls = lattice.controls.len();
+        let plain = VlmSystem::new(lattice, file.mach).expect("system");
+        for legs in [false, true] {
+            let system = plain.clone().with_trailing_leg_forces(legs);
+            for (k, (alpha, beta, rates)) in [
+                (3.0, 0.0, [0.0; 3]),
+                (-4.0, 5.0, [0.02, -0.03, 0.04]),
+                (12.0, -8.0, [-0.05, 0.01, 0.0]),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                let condition = Condition {
+                    alpha_rad: f64::to_radians(alpha),
+                    beta_rad: f64::to_radians(beta),
+                    roll_rate: rates[0],
+                    pitch_rate: rates[1],
+                    yaw_rate: rates[2],
+                    controls_rad: (0..controls)
+                        .map(|c| f64::to_radians(if k == 0 { 0.0 } else { 4.0 - 3.0 * c as f64 }))
+                        .collect(),
+                };
+                let fast = system.evaluate(&condition).expect("evaluate");
+                let slow = system
+                    .evaluate_with_derivatives(&condition)
+                    .expect("evaluate");
+                let (a, b) = (fast.coefficients(), slow.coefficients());
+                let pairs = [
+                    ("CL", a.cl, b.cl),
+                    ("CD", a.cd, b.cd),
+                    ("CDi", a.cdi, b.cdi),
+                    ("CDi near field", a.cdi_near_field, b.cdi_near_field),
+                    ("CD profile", a.cd_profile, b.cd_profile),
+                    ("CY", a.cy, b.cy),
+                    ("Cl", a.roll, b.roll),
+                    ("Cm", a.pitch, b.pitch),
+                    ("Cn", a.yaw, b.yaw),
+                ];
+                let scale = pairs.iter().map(|p| p.2.abs()).fold(1e-3, f64::max);
+                for (what, x, y) in pairs {
+                    let e = (x - y).abs() / scale;
+                    worst = worst.max(e);
+                    assert!(
+                        e < 1e-12,
+                        "{name}, legs {legs}, case {k}: {what} {x} vs {y}"
+                    );
+                }
+                assert_eq!(fast.strips.len(), slow.strips.len());
+                for (s, (x, y)) in fast.strips.iter().zip(&slow.strips).enumerate() {
+                    let e = (x.cl - y.cl).abs() / (1.0 + y.cl.abs());
+                    assert!(e < 1e-12, "{name}, strip {s}: cl {} vs {}", x.cl, y.cl);
+                    assert_eq!(x.position_m, y.position_m);
+                }
+            }
+        }
+    }
+    println!(
+        "largest relative difference {worst:.1e} over {} files",
+        files.len()
+    );
+}
