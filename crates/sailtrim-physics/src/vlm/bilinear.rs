@@ -135,17 +135,26 @@ impl Bilinear {
                 (s, p)
             })
             .collect();
-        let columns: Vec<Vec<f64>> = (0..units)
-            .map(|k| {
-                (0..strips.len())
-                    .map(|s| strip_gamma[s * units + k])
-                    .collect()
-            })
-            .collect();
+        // VlmSystem::trefftz_drag_per_q(g_k, g_l) = Σ_s −½·g_k[s]·(T·g_l)[s]·w_s / q:
+        // T·g_l once per unit, then the sums over strips.
+        let ns = strips.len();
+        let mut wash = vec![0.0; ns * units];
+        for s in 0..ns {
+            let row = &system.trefftz[s * ns..(s + 1) * ns];
+            for (t, &ts) in row.iter().enumerate() {
+                for l in 0..units {
+                    wash[s * units + l] += ts * strip_gamma[t * units + l];
+                }
+            }
+        }
         let mut trefftz = vec![0.0; units * units];
-        for k in 0..units {
-            for l in 0..units {
-                trefftz[k * units + l] = system.trefftz_drag_per_q(&columns[k], &columns[l]);
+        for (s, strip) in strips.iter().enumerate() {
+            let h = -0.5 * strip.width_m / super::evaluate::Q;
+            for k in 0..units {
+                let gk = strip_gamma[s * units + k] * h;
+                for l in 0..units {
+                    trefftz[k * units + l] += gk * wash[s * units + l];
+                }
             }
         }
         Bilinear {

@@ -18,7 +18,7 @@ use super::system::{BASE_UNITS, VlmSystem};
 use super::{Condition, VlmError};
 use crate::vector::Vec3;
 
-const Q: f64 = 0.5;
+pub(super) const Q: f64 = 0.5;
 
 /// Force and moment coefficients (see the conventions in [`crate::vlm`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -384,7 +384,7 @@ impl VlmSystem {
     }
 
     /// Trefftz-plane induced drag per q·(unit V, ρ): `−½ Σ Γ_s w_s Δs_s / q`.
-    pub(super) fn trefftz_drag_per_q(&self, gamma_a: &[f64], gamma_b: &[f64]) -> f64 {
+    fn trefftz_drag_per_q(&self, gamma_a: &[f64], gamma_b: &[f64]) -> f64 {
         let ns = gamma_a.len();
         let mut d = 0.0;
         for (s, strip) in self.lattice.strips.iter().enumerate() {
