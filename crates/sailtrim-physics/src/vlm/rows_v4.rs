@@ -141,13 +141,12 @@ mod imp {
                     }
                 }
                 Form::Cored { core4 } => {
-                    let c4v = chunks(core4, whole);
-                    for c in 0..whole / 8 {
+                    for (c, c4) in chunks(core4, whole).iter().enumerate() {
                         let (ra, rb) = offsets(l, pv, &corners, c);
-                        write.lanes(c, cored8(l, ra, rb, l.load(&c4v[c])));
+                        write.lanes(c, cored8(l, ra, rb, l.load(c4)));
                     }
-                    for j in whole..n {
-                        write.one(j, cored(p, a, b, core4[j], j));
+                    for (j, &c4) in core4.iter().enumerate().skip(whole) {
+                        write.one(j, cored(p, a, b, c4, j));
                     }
                 }
             }
