@@ -10,43 +10,10 @@ use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_ma
 use std::hint::black_box;
 use std::time::Duration;
 
-use sailtrim_physics::Vec3;
+use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::geometry::mesh::Lattice;
-use sailtrim_physics::geometry::{
-    Camber, Geometry, GeometryLimits, Reference, Section, Spacing, Surface,
-};
+use sailtrim_physics::reference::rectangular_plate;
 use sailtrim_physics::vlm::{Condition, Lu, VlmSystem, assemble_influence_matrix};
-
-fn rectangle(span_panels: usize, chord_panels: usize) -> Geometry {
-    let section = |y: f64| Section {
-        leading_edge_m: Vec3::new(0.0, y, 0.0),
-        chord_m: 1.0,
-        twist_rad: 0.0,
-        camber: Camber::FlatPlate,
-        controls: vec![],
-        options: Default::default(),
-    };
-    Geometry {
-        surfaces: vec![Surface {
-            name: "wing".into(),
-            sections: vec![section(-3.0), section(3.0)],
-            chordwise_panels: chord_panels,
-            chordwise_spacing: Spacing::Cosine,
-            spanwise_panels: span_panels,
-            spanwise_spacing: Spacing::Cosine,
-            mirror_y_m: None,
-            profile_polar: None,
-            options: Default::default(),
-        }],
-        reference: Reference {
-            area_m2: 6.0,
-            chord_m: 1.0,
-            span_m: 6.0,
-            point_m: Vec3::new(0.25, 0.0, 0.0),
-            cd_parasite: 0.0,
-        },
-    }
-}
 
 const SIZES: [(usize, usize); 3] = [(20, 8), (60, 16), (120, 24)];
 
@@ -62,7 +29,7 @@ fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("vlm");
     for (ns, nc) in SIZES {
         let n = ns * nc;
-        let geometry = rectangle(ns, nc);
+        let geometry = rectangular_plate(ns, nc);
         let lattice = Lattice::new(&geometry, &limits).expect("valid geometry");
         if n > 1000 {
             group.sample_size(10);

@@ -3,45 +3,10 @@
 //! 2 880 panels — the fastest of five builds each, a quick complement to the
 //! criterion benches. `cargo run --release -p sailtrim-physics --example vlm_phases`.
 
-use sailtrim_physics::Vec3;
+use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::geometry::mesh::Lattice;
-use sailtrim_physics::geometry::{
-    Camber, Geometry, GeometryLimits, Reference, Section, Spacing, Surface,
-};
-use sailtrim_physics::reference;
+use sailtrim_physics::reference::{self, rectangular_plate};
 use sailtrim_physics::vlm::{Condition, PhaseTimes, VlmSystem};
-
-/// A flat rectangular wing of span 6 m and chord 1 m, cosine-spaced both ways.
-fn rectangle(spanwise: usize, chordwise: usize) -> Geometry {
-    let section = |y: f64| Section {
-        leading_edge_m: Vec3::new(0.0, y, 0.0),
-        chord_m: 1.0,
-        twist_rad: 0.0,
-        camber: Camber::FlatPlate,
-        controls: vec![],
-        options: Default::default(),
-    };
-    Geometry {
-        surfaces: vec![Surface {
-            name: "wing".into(),
-            sections: vec![section(-3.0), section(3.0)],
-            chordwise_panels: chordwise,
-            chordwise_spacing: Spacing::Cosine,
-            spanwise_panels: spanwise,
-            spanwise_spacing: Spacing::Cosine,
-            mirror_y_m: None,
-            profile_polar: None,
-            options: Default::default(),
-        }],
-        reference: Reference {
-            area_m2: 6.0,
-            chord_m: 1.0,
-            span_m: 6.0,
-            point_m: Vec3::new(0.25, 0.0, 0.0),
-            cd_parasite: 0.0,
-        },
-    }
-}
 
 fn main() {
     let cases = [
@@ -49,9 +14,9 @@ fn main() {
             "reference sail",
             reference::sail().to_geometry().expect("valid"),
         ),
-        ("plate 20×8", rectangle(20, 8)),
-        ("plate 60×16", rectangle(60, 16)),
-        ("plate 120×24", rectangle(120, 24)),
+        ("plate 20×8", rectangular_plate(20, 8)),
+        ("plate 60×16", rectangular_plate(60, 16)),
+        ("plate 120×24", rectangular_plate(120, 24)),
     ];
     println!(
         "| case | panels | units | mesh | assembly | LU | unit solves | induced + Trefftz | loads + derivatives | total (ms) |"

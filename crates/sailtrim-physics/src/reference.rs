@@ -36,7 +36,10 @@ use crate::equilibrium::{
 };
 use crate::geometry::mesh::Lattice;
 use crate::geometry::parametric::{ParametricSail, TailParams, WingParams};
-use crate::geometry::{Camber, GeometryError, GeometryLimits, ProfilePolar};
+use crate::geometry::{
+    Camber, Geometry, GeometryError, GeometryLimits, ProfilePolar, Reference, Section, Spacing,
+    Surface,
+};
 use crate::vector::Vec3;
 use crate::vlm::{VlmError, VlmSystem};
 use crate::wind::{WindError, WindProfile, WindRow};
@@ -137,6 +140,42 @@ pub fn balloon() -> BalloonSpec {
         mass: BalloonMass::FloatAltitude(FLOAT_ALTITUDE_M),
         volume_m3: Balloon::volume_from_radius_m3(BALLOON_RADIUS_M),
         drag_coefficient: BALLOON_DRAG_COEFFICIENT,
+    }
+}
+
+/// The VLM speed and deadline case (not the sail): a flat rectangular wing
+/// of span 6 m (y = −3…3 m, one surface, no mirror) and chord 1 m, cosine
+/// spacing both ways, `S = 6 m²`, `c = 1 m`, `b = 6 m`, moments about
+/// x = 0.25 m — the lattice of `tests/data/avl/rect_ar6.avl` and of
+/// `benches/peers` (AVL 3.52 at 160, 960 and 2 880 panels).
+pub fn rectangular_plate(spanwise_panels: usize, chordwise_panels: usize) -> Geometry {
+    let section = |y: f64| Section {
+        leading_edge_m: Vec3::new(0.0, y, 0.0),
+        chord_m: 1.0,
+        twist_rad: 0.0,
+        camber: Camber::FlatPlate,
+        controls: vec![],
+        options: Default::default(),
+    };
+    Geometry {
+        surfaces: vec![Surface {
+            name: "wing".into(),
+            sections: vec![section(-3.0), section(3.0)],
+            chordwise_panels,
+            chordwise_spacing: Spacing::Cosine,
+            spanwise_panels,
+            spanwise_spacing: Spacing::Cosine,
+            mirror_y_m: None,
+            profile_polar: None,
+            options: Default::default(),
+        }],
+        reference: Reference {
+            area_m2: 6.0,
+            chord_m: 1.0,
+            span_m: 6.0,
+            point_m: Vec3::new(0.25, 0.0, 0.0),
+            cd_parasite: 0.0,
+        },
     }
 }
 

@@ -9,43 +9,14 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-use sailtrim_physics::Vec3;
+use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::geometry::mesh::Lattice;
-use sailtrim_physics::geometry::{
-    Camber, Geometry, GeometryLimits, Reference, Section, Spacing, Surface,
-};
+use sailtrim_physics::reference::rectangular_plate;
 use sailtrim_physics::vlm::{Budget, VlmError, VlmSystem};
 
 /// A rectangular AR 6 wing of 200 × 20 = 4 000 panels (the service's limit).
 fn lattice_4000() -> Lattice {
-    let section = |y: f64| Section {
-        leading_edge_m: Vec3::new(0.0, y, 0.0),
-        chord_m: 1.0,
-        twist_rad: 0.0,
-        camber: Camber::FlatPlate,
-        controls: vec![],
-        options: Default::default(),
-    };
-    let geometry = Geometry {
-        surfaces: vec![Surface {
-            name: "wing".into(),
-            sections: vec![section(-3.0), section(3.0)],
-            chordwise_panels: 20,
-            chordwise_spacing: Spacing::Cosine,
-            spanwise_panels: 200,
-            spanwise_spacing: Spacing::Cosine,
-            mirror_y_m: None,
-            profile_polar: None,
-            options: Default::default(),
-        }],
-        reference: Reference {
-            area_m2: 6.0,
-            chord_m: 1.0,
-            span_m: 6.0,
-            point_m: Vec3::new(0.25, 0.0, 0.0),
-            cd_parasite: 0.0,
-        },
-    };
+    let geometry = rectangular_plate(200, 20);
     let limits = GeometryLimits { max_panels: 4000 };
     let lattice = Lattice::new(&geometry, &limits).expect("a valid wing");
     assert_eq!(lattice.panel_count(), 4000);
