@@ -6,9 +6,10 @@
 //! Kutta–Joukowski force `Σᵢ Γᵢ·vᵢ × lᵢ` and its moment are
 //! `Σₖₗ cₖ·cₗ·Pₖₗ`: once the `U²` sums `Pₖₗ` are formed (a matrix product,
 //! `Gᵀ·[W × l, r × (W × l)]`), a condition costs `O(U²)` instead of
-//! `O(U·N)`. The equilibrium solvers evaluate the loads a hundred times
-//! per analysis; the derivatives, asked for once, keep the panel loop of
-//! `evaluate.rs`, and its tests compare the two.
+//! `O(U·N)`. The equilibrium solvers evaluate the loads tens of times per
+//! analysis (52 for the reference design's Newton solve); the derivatives,
+//! asked for once, keep the panel loop of `evaluate.rs`, and the physics
+//! tests (`avl_import::issue12`) compare the two on every AVL test file.
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatRef, Par};

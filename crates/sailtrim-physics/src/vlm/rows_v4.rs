@@ -3,8 +3,8 @@
 //! divisions replaced by the 14-bit estimates `vrsqrt14pd`/`vrcp14pd` and two
 //! Newton steps each (2⁻¹⁴ → 2⁻²⁸ → 2⁻⁵⁶ relative error, a few ulp after
 //! rounding). The double-precision divider is what bounds the autovectorised
-//! rows: on this service's Xeons a 512-bit `vsqrtpd`/`vdivpd` costs about
-//! 45 cycles, and the cored kernel has ten of them per eight horseshoes; the
+//! rows: profiled on the 2-core dev Xeon, a 512-bit `vsqrtpd`/`vdivpd` costs
+//! about 45 cycles, and the cored kernel has ten of them per eight horseshoes; the
 //! estimates and Newton steps run on the multiply–add ports instead.
 //!
 //! Lanes that the scalar kernels mask (a point on a leg or on the bound line)
