@@ -25,7 +25,8 @@ pub(super) struct PanelSums {
     pub(super) force: Vec3,
     pub(super) moment: Vec3,
     /// Each strip's panel force, for the strips with a CD(CL) polar (zero
-    /// for the others, which do not use it).
+    /// for the others, which do not use it; empty from [`Bilinear`] when no
+    /// strip has one).
     pub(super) strip_force: Vec<Vec3>,
 }
 
@@ -189,7 +190,13 @@ impl Bilinear {
                 }
             }
         }
-        let mut strip_force = vec![Vec3::zeros(); strips];
+        // Only CD(CL) strips read it: without any, no per-strip vector.
+        let rows = if self.strip_forces.is_empty() {
+            0
+        } else {
+            strips
+        };
+        let mut strip_force = vec![Vec3::zeros(); rows];
         for (s, p) in &self.strip_forces {
             for (k, &ck) in coef.iter().enumerate() {
                 for (l, &cl) in coef.iter().enumerate() {
