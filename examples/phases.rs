@@ -28,6 +28,7 @@ impl SystemSource for Timed {
         &self,
         geometry: &Geometry,
         mach: f64,
+        trailing_leg_forces: bool,
         limits: &GeometryLimits,
         budget: &Budget,
     ) -> Result<Arc<VlmSystem>, BuildError> {
@@ -38,7 +39,7 @@ impl SystemSource for Timed {
         if let Ok(mut t) = self.0.lock() {
             *t = Some((mesh_s, times));
         }
-        Ok(Arc::new(system))
+        Ok(Arc::new(system.with_trailing_leg_forces(trailing_leg_forces)))
     }
 }
 

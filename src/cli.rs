@@ -199,6 +199,9 @@ pub struct VlmArgs {
     /// Trim this control to Cm = 0 at the given α.
     #[arg(long)]
     pub trim: Option<String>,
+    /// Include the forces on the trailing legs (AVL's LTRFORCE; AVL 3.52 starts without them).
+    #[arg(long)]
+    pub trailing_leg_forces: bool,
     #[command(flatten)]
     pub limits: RequestLimits,
 }
@@ -481,6 +484,7 @@ fn vlm(args: VlmArgs) -> Result<String, CliError> {
             geometry: avl_geometry(path)?,
             condition: Default::default(),
             trim: None,
+            trailing_leg_forces: false,
         }
     } else if let Some(path) = &args.file {
         from_json_strict::<VlmRequest>(&read_text(path)?)?
@@ -508,6 +512,9 @@ fn vlm(args: VlmArgs) -> Result<String, CliError> {
     }
     if args.trim.is_some() {
         request.trim = args.trim.clone();
+    }
+    if args.trailing_leg_forces {
+        request.trailing_leg_forces = true;
     }
     let deadline = deadline(&args.limits)?;
     let limits = args.limits.analysis().geometry;

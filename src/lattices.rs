@@ -35,12 +35,14 @@ impl BuildError {
 
 /// A source of factored lattices.
 pub trait SystemSource {
-    /// The lattice of `geometry` at Mach `mach`, meshed within `limits` and
-    /// factored within `budget`.
+    /// The lattice of `geometry` at Mach `mach`, its loads with or without
+    /// the trailing-leg forces (AVL's `LTRFORCE`), meshed within `limits`
+    /// and factored within `budget`.
     fn system(
         &self,
         geometry: &Geometry,
         mach: f64,
+        trailing_leg_forces: bool,
         limits: &GeometryLimits,
         budget: &Budget,
     ) -> Result<Arc<VlmSystem>, BuildError>;
@@ -55,10 +57,11 @@ impl SystemSource for BuildEach {
         &self,
         geometry: &Geometry,
         mach: f64,
+        trailing_leg_forces: bool,
         limits: &GeometryLimits,
         budget: &Budget,
     ) -> Result<Arc<VlmSystem>, BuildError> {
-        build(geometry, mach, limits, budget)
+        build(geometry, mach, trailing_leg_forces, limits, budget)
     }
 }
 
@@ -66,12 +69,16 @@ impl SystemSource for BuildEach {
 pub fn build(
     geometry: &Geometry,
     mach: f64,
+    trailing_leg_forces: bool,
     limits: &GeometryLimits,
     budget: &Budget,
 ) -> Result<Arc<VlmSystem>, BuildError> {
     budget.check()?;
     let lattice = Lattice::new(geometry, limits)?;
-    Ok(Arc::new(VlmSystem::new_with(lattice, mach, budget)?))
+    let system = VlmSystem::new_with(lattice, mach, budget)?;
+    Ok(Arc::new(
+        system.with_trailing_leg_forces(trailing_leg_forces),
+    ))
 }
 
 type Factored = Arc<OnceLock<Result<Arc<VlmSystem>, BuildError>>>;
@@ -81,6 +88,7 @@ type Factored = Arc<OnceLock<Result<Arc<VlmSystem>, BuildError>>>;
 struct Key {
     geometry: Geometry,
     mach: f64,
+    trailing_leg_forces: bool,
     max_panels: usize,
 }
 
@@ -111,17 +119,19 @@ impl SystemSource for LatticeCache {
         &self,
         geometry: &Geometry,
         mach: f64,
+        trailing_leg_forces: bool,
         limits: &GeometryLimits,
         budget: &Budget,
     ) -> Result<Arc<VlmSystem>, BuildError> {
         let key = Key {
             geometry: geometry.clone(),
             mach,
+            trailing_leg_forces,
             max_panels: limits.max_panels,
         };
         let cell = {
             let Ok(mut entries) = self.entries.lock() else {
-                return build(geometry, mach, limits, budget);
+                return build(geometry, mach, trailing_leg_forces, limits, budget);
             };
             match entries.iter().position(|(k, _)| *k == key) {
                 Some(i) => Arc::clone(&entries[i].1),
@@ -137,7 +147,7 @@ impl SystemSource for LatticeCache {
         };
         // Threads that need the same geometry wait for one factorization.
         let result = cell
-            .get_or_init(|| build(geometry, mach, limits, budget))
+            .get_or_init(|| build(geometry, mach, trailing_leg_forces, limits, budget))
             .clone();
         // A build stopped by one point's budget says nothing about the
         // geometry: forget it, so that the next point builds it again.
@@ -169,20 +179,37 @@ mod tests {
         let cache = LatticeCache::new(2);
         let limits = GeometryLimits::default();
         let any = Budget::unlimited();
-        let a = cache.system(&wing(8.0), 0.0, &limits, &any).expect("valid");
-        let again = cache.system(&wing(8.0), 0.0, &limits, &any).expect("valid");
+        let a = cache
+            .system(&wing(8.0), 0.0, false, &limits, &any)
+            .expect("valid");
+        let again = cache
+            .system(&wing(8.0), 0.0, false, &limits, &any)
+            .expect("valid");
         assert!(
             Arc::ptr_eq(&a, &again),
             "the same geometry shares one factorization"
         );
-        let other_mach = cache.system(&wing(8.0), 0.3, &limits, &any).expect("valid");
+        let other_mach = cache
+            .system(&wing(8.0), 0.3, false, &limits, &any)
+            .expect("valid");
         assert!(
             !Arc::ptr_eq(&a, &other_mach),
             "another Mach number is another system"
         );
-        let _ = cache.system(&wing(7.0), 0.0, &limits, &any).expect("valid");
+        let legs = cache
+            .system(&wing(8.0), 0.0, true, &limits, &any)
+            .expect("valid");
+        assert!(
+            !Arc::ptr_eq(&a, &legs) && legs.trailing_leg_forces() && !a.trailing_leg_forces(),
+            "the trailing-leg switch is another system"
+        );
+        let _ = cache
+            .system(&wing(7.0), 0.0, false, &limits, &any)
+            .expect("valid");
         assert_eq!(cache.len(), 2);
-        let evicted = cache.system(&wing(8.0), 0.0, &limits, &any).expect("valid");
+        let evicted = cache
+            .system(&wing(8.0), 0.0, false, &limits, &any)
+            .expect("valid");
         assert!(!Arc::ptr_eq(&a, &evicted), "the oldest entry was dropped");
     }
 
@@ -191,18 +218,19 @@ mod tests {
         let cache = LatticeCache::new(4);
         let limits = GeometryLimits::default();
         let spent = Budget::until(std::time::Instant::now());
-        let stopped = cache.system(&wing(8.0), 0.0, &limits, &spent);
+        let stopped = cache.system(&wing(8.0), 0.0, false, &limits, &spent);
         assert_eq!(
             stopped.err(),
             Some(BuildError::Vlm(VlmError::DeadlineExceeded))
         );
         assert_eq!(cache.len(), 0, "the stopped build was forgotten");
-        let built = cache.system(&wing(8.0), 0.0, &limits, &Budget::unlimited());
+        let built = cache.system(&wing(8.0), 0.0, false, &limits, &Budget::unlimited());
         assert!(built.is_ok(), "with time, the same geometry builds");
         let flag = Arc::new(std::sync::atomic::AtomicBool::new(true));
         let cancelled = cache.system(
             &wing(7.0),
             0.0,
+            false,
             &limits,
             &Budget::unlimited().cancelled_by(flag),
         );

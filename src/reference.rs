@@ -66,6 +66,7 @@ pub fn vlm_request() -> VlmRequest {
             ..FlowCondition::default()
         },
         trim: None,
+        trailing_leg_forces: false,
     }
 }
 

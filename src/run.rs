@@ -110,8 +110,9 @@ pub fn aero(
 ) -> Result<VlmResponse, Failure> {
     let p = request.to_problem(limits)?;
     past(deadline)?;
-    let system =
-        VlmSystem::new_with(p.lattice, p.mach, &budget(deadline)).map_err(|e| match e {
+    let system = VlmSystem::new_with(p.lattice, p.mach, &budget(deadline))
+        .map(|s| s.with_trailing_leg_forces(request.trailing_leg_forces))
+        .map_err(|e| match e {
             VlmError::DeadlineExceeded | VlmError::Cancelled => {
                 Failure::deadline(deadline.map(|d| d.seconds))
             }

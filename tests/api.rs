@@ -1245,6 +1245,104 @@ fn avl_sail_request() -> Value {
     r
 }
 
+/// AVL's `LTRFORCE` as a switch on the wire: the sail's file in `/v1/aero`
+/// gives AVL 3.52's derivatives with the trailing-leg forces off (AVL 3.52's
+/// default, and sailtrim's) and on (`trailing_leg_forces: true`), from the
+/// committed optvl runs of `reference.json`; `/v1/analyze` takes it as
+/// `aero_model.trailing_leg_forces`.
+#[tokio::test]
+async fn the_trailing_leg_switch_gives_avls_ltrforce_derivatives_over_the_api() {
+    let refs: Value = serde_json::from_str(&avl_data("reference.json")).unwrap();
+    let run = &refs["sail_reference"]["runs"][0];
+    assert_eq!(run["alpha_deg"], 0.0);
+    assert_eq!(run["elevator_deg"], 0.0);
+    // At α = 0 the stability axes are the body axes; the α and β
+    // derivatives of Cl and Cn in AVL's stability axes also turn with α, so
+    // only those that do not are compared.
+    let names = [
+        ("CY_alpha_per_rad", "CY_alpha"),
+        ("CL_beta_per_rad", "CL_beta"),
+        ("Cl_beta_per_rad", "Cl_beta"),
+        ("Cm_beta_per_rad", "Cm_beta"),
+        ("CY_p", "CY_p"),
+        ("Cn_p", "Cn_p"),
+        ("CY_q", "CY_q"),
+        ("Cn_q", "Cn_q"),
+        ("Cl_r", "Cl_r"),
+        ("Cm_r", "Cm_r"),
+        ("CL_r", "CL_r"),
+    ];
+    let mut moved = 0;
+    for legs in [false, true] {
+        let mut request = json!({
+            "geometry": {"avl": avl_data("sail_reference.avl")},
+            "condition": {"alpha_deg": 0.0},
+        });
+        if legs {
+            request["trailing_leg_forces"] = json!(true);
+        }
+        let (status, _, body) = call(config(), post("/v1/aero", &request.to_string())).await;
+        assert_eq!(status, StatusCode::OK, "{}", String::from_utf8_lossy(&body));
+        let v = json_of(&body);
+        assert_eq!(v["trailing_leg_forces"], json!(legs));
+        let avl = if legs {
+            &run["trailing_leg_forces"]["stability_derivatives"]
+        } else {
+            &run["stability_derivatives"]
+        };
+        for (ours, theirs) in names {
+            let (a, b) = (
+                v["derivatives"][ours].as_f64().unwrap(),
+                avl[theirs].as_f64().unwrap(),
+            );
+            assert!(
+                (a - b).abs() <= 1e-4 * b.abs().max(1e-3),
+                "legs {legs}: {ours} {a} vs AVL's {theirs} {b}"
+            );
+            let other = if legs {
+                &run["stability_derivatives"][theirs]
+            } else {
+                &run["trailing_leg_forces"]["stability_derivatives"][theirs]
+            };
+            if legs && (b - other.as_f64().unwrap()).abs() > 1e-3 * b.abs() {
+                moved += 1;
+            }
+        }
+    }
+    assert!(moved >= 8, "the switch moves most of these: {moved}");
+
+    // The analysis takes it in its aero model, and only for the lattice.
+    let mut on = avl_sail_request();
+    on["aero_model"] = json!({"trailing_leg_forces": true});
+    let (s_on, _, b_on) = call(config(), post("/v1/analyze", &on.to_string())).await;
+    let (s_off, _, b_off) = call(
+        config(),
+        post("/v1/analyze", &avl_sail_request().to_string()),
+    )
+    .await;
+    assert_eq!(s_on, StatusCode::OK, "{}", String::from_utf8_lossy(&b_on));
+    assert_eq!(s_off, StatusCode::OK);
+    let cy_p = |b: &[u8]| json_of(b)["aero"]["derivatives"]["CY_p"].as_f64().unwrap();
+    assert!(
+        cy_p(&b_on) > 5.0 * cy_p(&b_off),
+        "CY_p with the legs {} vs without {}",
+        cy_p(&b_on),
+        cy_p(&b_off)
+    );
+    let mut table = on.clone();
+    table["aero_model"] = json!({
+        "model": "derivatives",
+        "trailing_leg_forces": true,
+        "derivatives_avl_st": avl_data("sail_reference_alpha4.st"),
+    });
+    let (status, _, body) = call(config(), post("/v1/analyze", &table.to_string())).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(
+        json_of(&body)["errors"][0]["pointer"],
+        "/aero_model/trailing_leg_forces"
+    );
+}
+
 #[tokio::test]
 async fn avls_st_listing_as_the_aero_model_gives_the_lattices_equilibrium_with_a_warning() {
     let lattice = avl_sail_request();

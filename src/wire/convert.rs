@@ -451,7 +451,13 @@ impl AnalysisRequest {
                 warnings.extend(converted.warnings.iter().cloned());
                 let mach = model.mach.or(converted.avl_mach).unwrap_or(0.0);
                 let system = systems
-                    .system(&converted.geometry, mach, &limits.geometry, budget)
+                    .system(
+                        &converted.geometry,
+                        mach,
+                        model.trailing_leg_forces,
+                        &limits.geometry,
+                        budget,
+                    )
                     .map_err(|e| match e {
                         BuildError::Vlm(v @ (VlmError::DeadlineExceeded | VlmError::Cancelled)) => {
                             ConvertError::Stopped(v)
@@ -488,6 +494,11 @@ impl AnalysisRequest {
                 .map_err(|e| self.invalid(&e))?;
                 Ok(SailAero::Lattice(Box::new(lattice)))
             }
+            AeroModelKind::Derivatives if model.trailing_leg_forces => Err(InputError::field(
+                "/aero_model/trailing_leg_forces",
+                "applies to the `vlm` model only: a derivative table's rate derivatives already hold whatever forces they were computed with",
+            )
+            .into()),
             AeroModelKind::Derivatives => match (&model.derivatives, &model.derivatives_avl_st) {
                 (Some(d), None) => Ok(SailAero::Derivatives(derivative_model(d, center_of_mass_m))),
                 (None, Some(text)) => {

@@ -296,6 +296,9 @@ pub struct AeroModel {
     /// Prandtl–Glauert Mach number of the lattice, in [0, 0.9) (default: an AVL file's header Mach, else 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mach: Option<f64>,
+    /// `vlm` only: include the Kutta–Joukowski forces on each horseshoe's trailing legs over the surface, from the bound vortex to the trailing edge (AVL's `LTRFORCE`, its OPER option `T`). AVL 3.52 starts with them off, AVL 3.40 and earlier on. They leave the lift, the Trefftz drag, Cm and the circulation unchanged and move the side force, roll and yaw moments in sideslip and with roll or yaw rates (on the reference sail CY_p by ×12, Cn_p by 0.6 %), so the lateral rate derivatives and the dynamics' lateral modes. Default false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub trailing_leg_forces: bool,
     /// The coefficients; with `model: derivatives`, give this or `derivatives_avl_st`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub derivatives: Option<Derivatives>,

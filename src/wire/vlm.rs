@@ -27,6 +27,9 @@ pub struct VlmRequest {
     /// Trim this control to Cm = 0 about the reference point at the given α.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub trim: Option<String>,
+    /// Include the forces on the trailing legs over the surface (AVL's `LTRFORCE`, OPER option `T`; AVL 3.52 starts with it off, AVL 3.40 on). Changes the side force, roll and yaw moments in sideslip and with roll or yaw rates, and so the lateral rate derivatives; not the lift, Cm or the Trefftz drag. Default false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub trailing_leg_forces: bool,
 }
 
 /// Flow condition. Angles in degrees; rates normalised (p·b/2V, q·c/2V, r·b/2V,
@@ -258,6 +261,8 @@ pub struct VlmResponse {
     pub panels: usize,
     /// Prandtl–Glauert Mach number of the solve.
     pub mach: f64,
+    /// Whether the loads include the trailing-leg forces (the request's `trailing_leg_forces`).
+    pub trailing_leg_forces: bool,
     /// What the input was accepted with but is approximated (e.g. an AVL BODY, which is not modelled), in input order; empty when nothing is.
     #[serde(default)]
     pub warnings: Vec<Warning>,
@@ -433,6 +438,7 @@ impl VlmResponse {
             trim,
             panels: lattice.panel_count(),
             mach: system.mach(),
+            trailing_leg_forces: system.trailing_leg_forces(),
             warnings,
         }
     }
