@@ -39,7 +39,9 @@ impl SystemSource for Timed {
         if let Ok(mut t) = self.0.lock() {
             *t = Some((mesh_s, times));
         }
-        Ok(Arc::new(system.with_trailing_leg_forces(trailing_leg_forces)))
+        Ok(Arc::new(
+            system.with_trailing_leg_forces(trailing_leg_forces),
+        ))
     }
 }
 

@@ -84,7 +84,7 @@ fn header(d: &Dynamics, r: &AnalysisResponse) -> String {
         t.iyz,
         i.mass_kg,
         if d.cable_approximated {
-            "\nthe cable is linearized as its chord"
+            "\nthe cable enters as its quasi-static stiffness (its chord's stretch is a state)"
         } else {
             ""
         }

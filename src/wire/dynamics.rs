@@ -230,8 +230,11 @@ pub struct Dynamics {
     pub least_damped_mode: Option<usize>,
     /// By decreasing real part of the eigenvalue (the least stable first).
     pub modes: Vec<Mode>,
-    /// A tether with mass or drag was linearized as its straight chord, with its end forces frozen at the trim.
+    /// A tether with mass or drag entered as its quasi-static end-force law: the steady line's end forces as functions of where its ends are, linearized about the trim (the chord's length becomes the state `cable_chord_stretch`); the line's own inertia and the drag of its own motion are left out (docs/physics.md §12).
     pub cable_approximated: bool,
+    /// With such a line: its stiffness along the chord at the trim, N/m (how hard it resists its ends moving apart; a sagging line gives way, a straight one would not). Null for the straight tether.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cable_axial_stiffness_n_m: Option<f64>,
     /// Largest acceleration the equations of motion leave at the trim, m/s² (null without modes).
     pub trim_residual_mps2: Option<f64>,
     /// Why the modes could not be computed (the equilibrium stands); null when they were.
@@ -253,6 +256,7 @@ impl From<&DynamicsReport> for Dynamics {
                     .map(|(i, x)| mode(i, x, m))
                     .collect(),
                 cable_approximated: m.cable_approximated,
+                cable_axial_stiffness_n_m: m.cable_axial_stiffness_n_m,
                 trim_residual_mps2: Some(m.trim_residual_mps2),
                 failure: None,
             },
@@ -262,6 +266,7 @@ impl From<&DynamicsReport> for Dynamics {
                 least_damped_mode: None,
                 modes: Vec::new(),
                 cable_approximated: false,
+                cable_axial_stiffness_n_m: None,
                 trim_residual_mps2: None,
                 failure: Some(e.to_string()),
             },

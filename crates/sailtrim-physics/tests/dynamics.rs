@@ -70,8 +70,7 @@ fn hanging_point(p: &Problem, balloon_altitude_m: f64) -> OperatingPoint {
         body_to_enu: attitude,
         elevator_rad: 0.0,
         wind_direction: Vec2::new(1.0, 0.0),
-        sail_extra_force_n: Vec3::zeros(),
-        balloon_extra_force_n: Vec3::zeros(),
+        cable: None,
         cable_approximated: false,
     }
 }
@@ -700,46 +699,180 @@ fn a_gust_moves_the_sail_and_the_trim_stays_put_without_one() {
     );
 }
 
+// ---------------------------------------------------------------------------
+// A tether with mass or drag
+// ---------------------------------------------------------------------------
+
+fn cable(linear_density_kg_m: f64, diameter_m: f64) -> sailtrim_physics::tether::Cable {
+    use sailtrim_physics::tether::Cable;
+    Cable {
+        linear_density_kg_m,
+        diameter_m,
+        normal_drag_coefficient: Cable::DEFAULT_NORMAL_DRAG,
+        tangential_drag_coefficient: Cable::DEFAULT_TANGENTIAL_DRAG,
+        steps: Cable::DEFAULT_STEPS,
+    }
+}
+
+/// The inextensible catenary (uniform weight w per length, length L, no
+/// drag): pulled at its bottom with H horizontally (along x) and V0 up, its
+/// top sits at `X = (H/w)·[asinh(V1/H) − asinh(V0/H)]`,
+/// `Z = (1/w)·[√(H² + V1²) − √(H² + V0²)]` with `V1 = V0 + wL`, and the
+/// plane turns with the horizontal pull, so `∂Y/∂T_y = X/H`.
+fn catenary_chord(t: Vec3, w: f64, l: f64) -> Vec3 {
+    let h = t.x.hypot(t.y);
+    let (v0, v1) = (t.z, t.z + w * l);
+    let x = h / w * ((v1 / h).asinh() - (v0 / h).asinh());
+    let z = ((h * h + v1 * v1).sqrt() - (h * h + v0 * v0).sqrt()) / w;
+    Vec3::new(x * t.x / h, x * t.y / h, z)
+}
+
 #[test]
-fn a_light_cable_is_approximated_by_its_chord_and_flagged() {
+fn a_heavy_lines_stiffness_is_the_catenarys() {
+    use sailtrim_physics::atmosphere::GravityModel;
+    use sailtrim_physics::dynamics::cable::LineAtTrim;
+    // Gravity held at 9.8 m/s² (an Earth so large that 15 km changes it by
+    // 3e-11), so that the closed form applies.
+    let g = 9.8;
+    let gravity = GravityModel {
+        earth_radius_m: 1e15,
+        earth_mass_kg: g * 1e30 / GravityModel::default().gravitational_constant,
+        ..GravityModel::default()
+    };
+    let (p, _) = reference();
+    for (density, pull) in [
+        (1e-3, Vec3::new(300.0, 40.0, 380.0)),
+        (5e-3, Vec3::new(250.0, -60.0, -20.0)),
+    ] {
+        let line_cable = sailtrim_physics::tether::Cable {
+            steps: 400,
+            ..cable(density, 0.0)
+        };
+        let line = LineAtTrim {
+            cable: &line_cable,
+            length_m: 15_000.0,
+            bottom_altitude_m: 20_000.0,
+            bottom_tension_n: pull,
+            ground_velocity_mps: Vec2::zeros(),
+            wind: &p.wind,
+            gravity: &gravity,
+        };
+        let law = line.law().expect("stiffness");
+        let w = density * g;
+        let l = 15_000.0;
+        let chord = catenary_chord(pull, w, l);
+        assert!(
+            (law.chord0_m - chord).norm() <= 1e-8 * chord.norm(),
+            "chord {:?} vs the catenary's {chord:?}",
+            law.chord0_m
+        );
+        // The closed form's compliance ∂d/∂T by central differences.
+        let mut j = nalgebra::Matrix3::zeros();
+        for k in 0..3 {
+            let mut e = Vec3::zeros();
+            e[k] = 1e-3 * pull.norm();
+            let col =
+                (catenary_chord(pull + e, w, l) - catenary_chord(pull - e, w, l)) / (2.0 * e[k]);
+            j.set_column(k, &col);
+        }
+        let ours = law.stiffness_n_m.try_inverse().expect("regular");
+        assert!(
+            (ours - j).norm() <= 1e-5 * j.norm(),
+            "compliance {ours} vs the catenary's {j}"
+        );
+        // The balloon's end carries the pull plus the line's weight.
+        let top = -(pull + Vec3::z() * (w * l));
+        assert!((law.balloon_force0_n - top).norm() <= 1e-9 * top.norm());
+        assert!(
+            (law.balloon_per_tension + nalgebra::Matrix3::identity()).norm() <= 1e-7,
+            "∂F_B/∂T = −I without drag: {}",
+            law.balloon_per_tension
+        );
+        assert!(law.axial_stiffness_n_m() > 0.0);
+    }
+}
+
+/// The modes of the straight line against the cable model's less its
+/// chord-stretch oscillation (the fastest: a near-weightless line is nearly
+/// rigid along its chord).
+#[test]
+fn a_nearly_weightless_cable_has_the_straight_lines_modes() {
     let (p, eq) = reference();
-    let straight = dynamics::modes(
-        &p,
+    let options = DynamicsOptions::default();
+    let straight = dynamics::modes(&p, &eq, &InertiaInput::Estimate, &options).unwrap();
+    assert!(!straight.cable_approximated);
+    assert_eq!(straight.cable_axial_stiffness_n_m, None);
+    let mut q = p.clone();
+    // 1 mg/m: 0.15 N of line on a 478 N tension.
+    q.cable = Some(cable(1e-6, 0.0));
+    let eq_q = q.solve(&SolverOptions::default()).unwrap();
+    let light = dynamics::modes(&q, &eq_q, &InertiaInput::Estimate, &options).unwrap();
+    assert!(light.cable_approximated);
+    assert!(light.trim_residual_mps2 < 1e-6);
+    assert_eq!(light.state_names.len(), 18);
+    let k = light.cable_axial_stiffness_n_m.expect("stiffness");
+    let mut ours = eigenvalues(&light);
+    ours.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
+    // The modes list one eigenvalue of each complex pair.
+    let stretch = ours[0];
+    assert!(
+        stretch.norm() > 100.0 * ours[1].norm(),
+        "the stretch mode {stretch} with K = {k:.3e} N/m, next {}",
+        ours[1]
+    );
+    assert_eq!(ours.len(), straight.modes.len() + 1);
+    for lambda in eigenvalues(&straight) {
+        let nearest = ours[1..]
+            .iter()
+            .min_by(|a, b| (**a - lambda).norm().total_cmp(&(**b - lambda).norm()))
+            .unwrap();
+        assert!(
+            (nearest - lambda).norm() <= 2e-3 * lambda.norm() + 1e-6,
+            "straight-line mode {lambda} vs the light cable's nearest {nearest}"
+        );
+    }
+}
+
+/// A heavy, draggy line: its chord gives way (the stretch is a slow mode
+/// of its own), the trim is an equilibrium of the model, and the
+/// simulation along a mode follows its eigenvalue.
+#[test]
+fn a_heavy_cables_stiffness_enters_the_modes_and_the_simulation_follows_them() {
+    let (p, _) = reference();
+    let mut q = p.clone();
+    // 1 g/m of 2 mm line: 147 N of weight on a 478 N tension, and drag.
+    q.cable = Some(cable(1e-3, 0.002));
+    let eq = q.solve(&SolverOptions::default()).unwrap();
+    let d = Dynamics::new(
+        &q,
         &eq,
         &InertiaInput::Estimate,
         &DynamicsOptions::default(),
     )
-    .unwrap();
-    assert!(!straight.cable_approximated);
-    let mut q = p.clone();
-    // 1 g/m of line with no drag: 147 N of weight on a 478 N tension.
-    q.cable = Some(sailtrim_physics::tether::Cable {
-        linear_density_kg_m: 1e-3,
-        diameter_m: 0.0,
-        normal_drag_coefficient: sailtrim_physics::tether::Cable::DEFAULT_NORMAL_DRAG,
-        tangential_drag_coefficient: sailtrim_physics::tether::Cable::DEFAULT_TANGENTIAL_DRAG,
-        steps: sailtrim_physics::tether::Cable::DEFAULT_STEPS,
-    });
-    let eq_q = q.solve(&SolverOptions::default()).unwrap();
-    let cable = dynamics::modes(
-        &q,
-        &eq_q,
-        &InertiaInput::Estimate,
-        &DynamicsOptions::default(),
-    )
-    .unwrap();
-    assert!(cable.cable_approximated);
-    assert!(cable.trim_residual_mps2 < 1e-6);
-    // The sail's own fast modes barely notice the line's weight.
-    let fast = |m: &Modes| {
-        m.modes
-            .iter()
-            .filter(|x| x.name == "sail roll (about the chord)")
-            .map(|x| x.eigenvalue_per_s)
-            .next()
-            .unwrap()
-    };
-    assert!(close(fast(&cable), fast(&straight), 0.05));
+    .expect("dynamics");
+    let m = d.modes().expect("modes");
+    assert!(m.trim_residual_mps2 < 1e-6);
+    let k = m.cable_axial_stiffness_n_m.expect("stiffness");
+    assert!(k > 0.0 && k < 1e3, "axial stiffness {k} N/m");
+    let stretch = m
+        .modes
+        .iter()
+        .position(|x| {
+            x.components
+                .first()
+                .is_some_and(|c| c.state == "cable_chord_stretch")
+        })
+        .expect("a mode led by the chord's stretch");
+    for index in [stretch, m.least_damped.expect("a least-damped mode")] {
+        let mode = &m.modes[index];
+        let periods = if mode.oscillatory { 2.0 } else { 0.5 };
+        let (measured, lambda) = measured_eigenvalue(&d, &m, index, periods);
+        let name = &mode.name;
+        assert!(
+            (measured - lambda).norm() <= 0.01 * lambda.norm(),
+            "{name}: simulated {measured} vs eigenvalue {lambda}"
+        );
+    }
 }
 
 #[test]

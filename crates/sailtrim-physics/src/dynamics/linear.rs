@@ -12,7 +12,8 @@
 //! Each mode is named from where its kinetic energy goes: the balloon's and
 //! the sail's translation (along the wind at the balloon, across it, and
 //! vertical) and the sail's rotation about its chord (x), span (y) and normal
-//! (z) axes.
+//! (z) axes. A mode whose largest displacement is a cable's chord stretch is
+//! named for it ("bob along the line"): the sail's heave there is the sag's.
 
 use nalgebra::{Complex, DMatrix, DVector};
 
@@ -129,7 +130,10 @@ fn energy_shares(model: &Model, full: &DVector<Complex<f64>>) -> Vec<MotionShare
         Configuration::Tethered(t) => {
             let vb = c3(3);
             let swing = cx(t.along_wind) * full[8] + cx(t.across_wind) * full[9];
-            let vt = vb + swing * Complex::new(t.length_m, 0.0);
+            let mut vt = vb + swing * Complex::new(t.length_m, 0.0);
+            if t.cable.is_some() {
+                vt += cx(t.direction0) * full[17];
+            }
             let w = c3(13);
             let a = cx(sail.arm_body_m);
             let vcm = vt - r0 * w.cross(&a);
@@ -386,6 +390,12 @@ pub(crate) fn modes(model: &Model, a_full: &DMatrix<f64>) -> Result<Vec<Mode>, D
         let neutral = lambda.norm() <= neutral_tol;
         let name = if neutral {
             "neutral".to_string()
+        } else if components
+            .first()
+            .is_some_and(|c| c.state == "cable_chord_stretch")
+        {
+            // The energy names the sail's motion; what moves it is the sag.
+            "bob along the line (the cable's sag)".to_string()
         } else {
             name_mode(model, &shares, oscillatory, lambda.norm())
         };

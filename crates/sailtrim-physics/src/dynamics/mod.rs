@@ -28,6 +28,7 @@
 //! whole system, on which no force depends, is left out of the eigenproblem
 //! altogether (it would only add two zeros).
 
+pub mod cable;
 pub mod inertia;
 mod linear;
 pub mod model;
@@ -71,6 +72,8 @@ pub enum DynamicsError {
     LeftChart(String),
     #[error("the simulation ran past its deadline at t = {time_s:.3} s")]
     DeadlineExceeded { time_s: f64 },
+    #[error("the tether's cable: {0}")]
+    Cable(String),
     #[error("the level-flight trim did not converge (residual {residual:e})")]
     TrimFailed { residual: f64 },
 }
@@ -129,11 +132,20 @@ pub struct OperatingPoint {
     pub elevator_rad: f64,
     /// Wind direction at the balloon (east, north; unit): the "along the wind" axis.
     pub wind_direction: Vec2,
-    /// Frozen parts of a cable's end forces on the sail and on the balloon, N.
-    pub sail_extra_force_n: Vec3,
-    pub balloon_extra_force_n: Vec3,
-    /// True when a cable with mass or drag was replaced by its chord.
+    /// A line with mass or drag: where its quasi-static stiffness is taken.
+    pub cable: Option<CableTrim>,
+    /// True when a cable with mass or drag enters as its quasi-static
+    /// end-force law (the line's own inertia and motion left out).
     pub cable_approximated: bool,
+}
+
+/// The ends of a line with mass or drag at the trim.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CableTrim {
+    /// The line's pull on the sail at the attachment (up the line), N.
+    pub pull_on_sail_n: Vec3,
+    /// The attachment's altitude, m.
+    pub attachment_altitude_m: f64,
 }
 
 impl OperatingPoint {
@@ -150,8 +162,7 @@ impl OperatingPoint {
             body_to_enu: s.body_to_enu,
             elevator_rad: s.elevator_rad,
             wind_direction: ox,
-            sail_extra_force_n: Vec3::zeros(),
-            balloon_extra_force_n: Vec3::zeros(),
+            cable: None,
             cable_approximated: false,
         };
         if let Some(line) = &s.cable {
@@ -161,13 +172,12 @@ impl OperatingPoint {
                 line.top_m.y,
                 line.top_m.z - s.tether_point_altitude_m,
             );
-            let u = chord.normalize();
-            let on_sail = -s.tension_at_sail_n;
-            let lambda = -on_sail.dot(&u);
-            point.tether_direction = u;
+            point.tether_direction = chord.normalize();
             point.tether_length_m = chord.norm();
-            point.sail_extra_force_n = on_sail + u * lambda;
-            point.balloon_extra_force_n = line.force_on_balloon_n - u * lambda;
+            point.cable = Some(CableTrim {
+                pull_on_sail_n: -s.tension_at_sail_n,
+                attachment_altitude_m: s.tether_point_altitude_m,
+            });
             point.cable_approximated = true;
         }
         point
@@ -248,8 +258,10 @@ pub struct Modes {
     /// The states the eigenproblem keeps (indices into the state names).
     pub active_states: Vec<usize>,
     pub inertia: Inertia,
-    /// A cable with mass or drag was replaced by its chord.
+    /// A cable with mass or drag entered as its quasi-static end-force law.
     pub cable_approximated: bool,
+    /// The cable's stiffness along its chord at the trim, N/m.
+    pub cable_axial_stiffness_n_m: Option<f64>,
     /// Largest acceleration the equations leave at the trim, m/s².
     pub trim_residual_mps2: f64,
 }
@@ -370,21 +382,42 @@ impl<'a> Dynamics<'a> {
             }),
             BalloonMotion::Fixed => None,
         };
-        let u0 = point.tether_direction;
+        let mut u0 = point.tether_direction;
+        let mut length_m = point.tether_length_m;
+        let cable = match (&problem.cable, &point.cable) {
+            (Some(c), Some(trim)) if !c.is_ideal() => {
+                let line = cable::LineAtTrim {
+                    cable: c,
+                    length_m: problem.tether_length_m,
+                    bottom_altitude_m: trim.attachment_altitude_m,
+                    bottom_tension_n: trim.pull_on_sail_n,
+                    ground_velocity_mps: point.frame_velocity_mps,
+                    wind: &problem.wind,
+                    gravity: &problem.gravity,
+                };
+                let law = line
+                    .law()
+                    .map_err(|e| DynamicsError::Cable(e.to_string()))?;
+                // The model's direction runs from the balloon to the attachment.
+                u0 = -law.chord0_m.normalize();
+                length_m = law.chord0_m.norm();
+                Some(Box::new(law))
+            }
+            _ => None,
+        };
         let wind = Vec3::new(point.wind_direction.x, point.wind_direction.y, 0.0);
         let along = (wind - u0 * wind.dot(&u0))
             .try_normalize(1e-9)
             .or_else(|| (Vec3::x() - u0 * u0.x).try_normalize(1e-9))
             .unwrap_or_else(Vec3::y);
         let tether = Tether {
-            length_m: point.tether_length_m,
+            length_m,
             balloon,
             balloon_altitude_m: point.balloon_altitude_m,
             direction0: u0,
             along_wind: along,
             across_wind: u0.cross(&along),
-            sail_extra_force_n: point.sail_extra_force_n,
-            balloon_extra_force_n: point.balloon_extra_force_n,
+            cable,
         };
         let model = Model {
             aero: &problem.aero,
@@ -448,6 +481,10 @@ impl<'a> Dynamics<'a> {
             active_states: self.model.active_states(),
             inertia: self.inertia.clone(),
             cable_approximated: self.cable_approximated,
+            cable_axial_stiffness_n_m: match &self.model.config {
+                Configuration::Tethered(t) => t.cable.as_ref().map(|c| c.axial_stiffness_n_m()),
+                Configuration::Free(_) => None,
+            },
             trim_residual_mps2: self.trim_residual_mps2,
         })
     }

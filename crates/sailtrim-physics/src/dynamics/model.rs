@@ -8,7 +8,7 @@
 //! inertial). Positions are offsets from the balloon's trim position, except
 //! the vertical component, which is the geometric altitude.
 //!
-//! # Tethered states (16)
+//! # Tethered states (16; 18 with a cable)
 //! | index | state | unit |
 //! |---|---|---|
 //! | 0–2 | balloon position east, north, altitude offset | m |
@@ -45,9 +45,12 @@
 //!   3-D velocity relative to the local wind, the tether's pull `λ·û`, and
 //!   inertia `m_B + C_a·ρ(h_B₀)·V` (added mass of a sphere, C_a = ½, at the
 //!   trim altitude).
-//! - A cable with mass or drag is replaced by its chord (a straight link of
-//!   the chord's length) with the parts of its end forces that are not along
-//!   the chord frozen at their trim values.
+//! - A cable with mass or drag: its quasi-static end-force law
+//!   ([`super::cable::CableLaw`], the steady line's end forces as affine
+//!   functions of its chord and the attachment's altitude). The chord's
+//!   length is then free (states 16–17: its stretch from the trim length and
+//!   the rate), the tension is no multiplier, and both bodies feel the law's
+//!   forces directly.
 //!
 //! # Free-flight states (12)
 //! CM position (east, north, altitude offset), CM velocity, attitude φ and ω
@@ -127,9 +130,9 @@ pub(crate) struct Tether {
     pub direction0: Vec3,
     pub along_wind: Vec3,
     pub across_wind: Vec3,
-    /// Frozen parts of the cable's end forces (zero for the straight line).
-    pub sail_extra_force_n: Vec3,
-    pub balloon_extra_force_n: Vec3,
+    /// A line with mass or drag: its end forces from the chord (then the
+    /// chord's length is a state); `None` for the straight line.
+    pub cable: Option<Box<super::cable::CableLaw>>,
 }
 
 #[derive(Debug, Clone)]
@@ -206,6 +209,29 @@ pub(crate) const TETHERED_STATES: [(&str, &str); 16] = [
     ("sail_rate_normal_z", "rad/s"),
 ];
 
+/// The tethered states and, for a line with mass or drag, its chord's
+/// stretch from the trim length.
+pub(crate) const TETHERED_CABLE_STATES: [(&str, &str); 18] = [
+    ("balloon_east", "m"),
+    ("balloon_north", "m"),
+    ("balloon_altitude_offset", "m"),
+    ("balloon_velocity_east", "m/s"),
+    ("balloon_velocity_north", "m/s"),
+    ("balloon_velocity_up", "m/s"),
+    ("tether_angle_downwind", "rad"),
+    ("tether_angle_cross_wind", "rad"),
+    ("tether_rate_downwind", "rad/s"),
+    ("tether_rate_cross_wind", "rad/s"),
+    ("sail_rotation_chord_x", "rad"),
+    ("sail_rotation_span_y", "rad"),
+    ("sail_rotation_normal_z", "rad"),
+    ("sail_rate_chord_x", "rad/s"),
+    ("sail_rate_span_y", "rad/s"),
+    ("sail_rate_normal_z", "rad/s"),
+    ("cable_chord_stretch", "m"),
+    ("cable_chord_stretch_rate", "m/s"),
+];
+
 pub(crate) const FREE_STATES: [(&str, &str); 12] = [
     ("sail_east", "m"),
     ("sail_north", "m"),
@@ -227,6 +253,10 @@ pub(crate) struct TetherKinematics {
     pub balloon_velocity: Vec3,
     pub direction: Vec3,
     pub direction_rate: Vec3,
+    /// Chord length balloon → attachment and its rate.
+    pub length_m: f64,
+    pub length_rate_mps: f64,
+    pub tether_point: Vec3,
     pub body_to_enu: Rotation,
     pub omega: Vec3,
     pub cm_position: Vec3,
@@ -259,14 +289,16 @@ fn inverse_right_jacobian(phi: Vec3) -> Matrix3<f64> {
 
 impl Model<'_> {
     pub fn state_count(&self) -> usize {
-        match self.config {
+        match &self.config {
+            Configuration::Tethered(t) if t.cable.is_some() => 18,
             Configuration::Tethered(_) => 16,
             Configuration::Free(_) => 12,
         }
     }
 
     pub fn state_names(&self) -> &'static [(&'static str, &'static str)] {
-        match self.config {
+        match &self.config {
+            Configuration::Tethered(t) if t.cable.is_some() => &TETHERED_CABLE_STATES,
             Configuration::Tethered(_) => &TETHERED_STATES,
             Configuration::Free(_) => &FREE_STATES,
         }
@@ -430,14 +462,26 @@ impl Model<'_> {
         }
         let r = self.body_to_enu0 * Rotation::new(phi);
         let omega = v3(x, 13);
-        let rt = rb + u * tether.length_m;
-        let vt = vb + ud * tether.length_m;
+        let (ell, ell_dot) = match tether.cable {
+            Some(_) => (tether.length_m + x[16], x[17]),
+            None => (tether.length_m, 0.0),
+        };
+        if ell < 0.5 * tether.length_m {
+            return Err(DynamicsError::LeftChart(
+                "the cable's chord shortened to less than half its trim length".into(),
+            ));
+        }
+        let rt = rb + u * ell;
+        let vt = vb + ud * ell + u * ell_dot;
         let a = self.sail.arm_body_m;
         Ok(TetherKinematics {
             balloon_position: rb,
             balloon_velocity: vb,
             direction: u,
             direction_rate: ud,
+            length_m: ell,
+            length_rate_mps: ell_dot,
+            tether_point: rt,
             cm_position: rt - r * a,
             cm_velocity: vt - r * omega.cross(&a),
             body_to_enu: r,
@@ -475,10 +519,14 @@ impl Model<'_> {
         let loads = self.sail_loads(k.cm_position, k.cm_velocity, r, w, gust)?;
         let m = self.sail.mass_kg;
         let inv_i = &self.sail.inertia_body_inv;
-        let extra_body = r.inverse() * t.sail_extra_force_n;
-        let f_s = loads.force_enu_n + t.sail_extra_force_n;
-        let m_s =
-            loads.moment_body_nm + a.cross(&extra_body) - w.cross(&(self.sail.inertia_body * w));
+        // A cable's end forces follow from its chord (attachment → balloon).
+        let (line_on_sail, line_on_balloon) = match &t.cable {
+            Some(law) => law.forces(-u * k.length_m, k.tether_point.z),
+            None => (Vec3::zeros(), Vec3::zeros()),
+        };
+        let f_s = loads.force_enu_n + line_on_sail;
+        let m_s = loads.moment_body_nm + a.cross(&(r.inverse() * line_on_sail))
+            - w.cross(&(self.sail.inertia_body * w));
         // Accelerations affine in the tension λ: value + λ·slope.
         let wdot0 = inv_i * m_s;
         let wdot1 = inv_i * a.cross(&(r.inverse() * -u));
@@ -497,19 +545,31 @@ impl Model<'_> {
                     let vr = self.frame_velocity() + k.balloon_velocity - self.wind_at(h, gust);
                     f -= vr * (kd * vr.norm());
                 }
-                f += t.balloon_extra_force_n;
+                f += line_on_balloon;
                 (f / b.inertial_mass_kg, u / b.inertial_mass_kg)
             }
             None => (Vec3::zeros(), Vec3::zeros()),
         };
-        let ell = t.length_m;
-        let c0 = u.dot(&(at0 - ab0)) + ell * k.direction_rate.norm_squared();
-        let c1 = u.dot(&(at1 - ab1));
-        let lambda = -c0 / c1;
-        let ab = ab0 + ab1 * lambda;
-        let wdot = wdot0 + wdot1 * lambda;
-        let at = at0 + at1 * lambda;
-        let udd = (at - ab) / ell;
+        let ell = k.length_m;
+        let ud2 = k.direction_rate.norm_squared();
+        let (ab, wdot, at, lambda, ell_dd) = if t.cable.is_some() {
+            // No constraint: the chord's length moves with the line's stiffness.
+            let ell_dd = u.dot(&(at0 - ab0)) + ell * ud2;
+            (ab0, wdot0, at0, -u.dot(&line_on_sail), ell_dd)
+        } else {
+            // Accelerations affine in the tension λ: the inextensible line.
+            let c0 = u.dot(&(at0 - ab0)) + ell * ud2;
+            let c1 = u.dot(&(at1 - ab1));
+            let lambda = -c0 / c1;
+            (
+                ab0 + ab1 * lambda,
+                wdot0 + wdot1 * lambda,
+                at0 + at1 * lambda,
+                lambda,
+                0.0,
+            )
+        };
+        let udd = (at - ab - u * ell_dd - k.direction_rate * (2.0 * k.length_rate_mps)) / ell;
         // θ = (ê·û)/(û₀·û) and its time derivatives.
         let u0 = t.direction0;
         let (g0, g1, g2) = (u0.dot(&u), u0.dot(&k.direction_rate), u0.dot(&udd));
@@ -519,7 +579,11 @@ impl Model<'_> {
                 + 2.0 * f0 * g1 * g1 / (g0 * g0 * g0)
         };
         let phi_dot = inverse_right_jacobian(v3(x, 10)) * w;
-        let mut dx = DVector::zeros(16);
+        let mut dx = DVector::zeros(self.state_count());
+        if t.cable.is_some() {
+            dx[16] = x[17];
+            dx[17] = ell_dd;
+        }
         if t.balloon.is_some() {
             dx.fixed_rows_mut::<3>(0).copy_from(&k.balloon_velocity);
             dx.fixed_rows_mut::<3>(3).copy_from(&ab);
@@ -573,7 +637,7 @@ impl Model<'_> {
     /// neutral (nothing depends on it), and a fixed balloon has no states.
     pub fn active_states(&self) -> Vec<usize> {
         match &self.config {
-            Configuration::Tethered(t) if t.balloon.is_none() => (6..16).collect(),
+            Configuration::Tethered(t) if t.balloon.is_none() => (6..self.state_count()).collect(),
             _ => (2..self.state_count()).collect(),
         }
     }
