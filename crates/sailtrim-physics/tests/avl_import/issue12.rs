@@ -224,22 +224,64 @@ fn a_surface_without_a_wake_matches_avl() {
 
 #[test]
 fn cdcl_section_polars_match_avl_into_stall() {
-    // Forces, moments and the alpha derivatives match to 1e-8, into the
-    // stall regions of the polars (the slope there is the exact derivative
-    // of cdcl.f's cd, which optvl's automatic differentiation also gives).
-    // The elevator's Cm derivative does not where strips are in stall:
-    // 7e-4 at 0 deg and 2e-3 at 4 deg (the tail's tip strips in negative
-    // stall), 0.54 at 12 deg (the wing beyond its positive-stall points).
-    // The cause is not found.
+    // Forces, moments, the alpha derivatives and CL per degree of elevator
+    // match AVL's reported numbers to 1e-8, into the stall regions of the
+    // polars. AVL's reported Cm per degree of elevator does not (7e-4 at 0
+    // deg, 2.4e-3 at 4 deg, a factor 2.2 at 12 deg): optvl 2.5.0's SFFORC
+    // adds an unassigned `ULIFT_D·CF` to the strip lift's control
+    // sensitivity in the CDCL drag's derivative (elevator_fd.py says how this
+    // was found). Those are checked against AVL's own finite differences in
+    // the test below, so here they are left out.
     compare_except(
         "m11_cdcl.avl",
         1e-4,
         &[
-            ("Cm_delevator", 0.0, 1e-3),
-            ("Cm_delevator", 4.0, 3e-3),
-            ("Cm_delevator", 12.0, 0.6),
+            ("Cm_delevator", 0.0, f64::INFINITY),
+            ("Cm_delevator", 4.0, f64::INFINITY),
+            ("Cm_delevator", 12.0, f64::INFINITY),
         ],
     );
+}
+
+/// The elevator derivatives of Cm and CD with CDCL polars against central
+/// differences of AVL 3.52's own forces (`m11_cdcl_elevator_fd.json`, from
+/// `elevator_fd.py`): sailtrim's exact derivatives are the derivatives of
+/// the forces both codes compute, stall branches included, where AVL's
+/// reported ones are not.
+#[test]
+fn cdcl_control_derivatives_are_the_derivatives_of_avls_own_forces() {
+    let text = std::fs::read_to_string(dir().join("m11_cdcl_elevator_fd.json")).expect("fd file");
+    let fd: serde_json::Value = serde_json::from_str(&text).expect("fd json");
+    let file = parse_case("m11_cdcl.avl");
+    let per_deg = PI / 180.0;
+    let mut avl_wrong = 0;
+    for run in fd["runs"].as_array().expect("runs") {
+        let alpha = num(run, "alpha_deg");
+        let (r, controls) = solve(&file, alpha);
+        let k = controls
+            .iter()
+            .position(|c| c == "elevator")
+            .expect("elevator");
+        let ours = &r.derivatives.as_ref().expect("derivatives").controls[k].coefficients;
+        let avl = &run["central_difference_per_deg"]["0.001"];
+        for (q, s, a) in [
+            ("CL", ours.cl, num(avl, "CL")),
+            ("Cm", ours.pitch, num(avl, "Cm")),
+            ("CD", ours.cd, num(avl, "CDff_plus_CDv")),
+        ] {
+            let s = s * per_deg;
+            let rel = (s - a).abs() / a.abs().max(1e-4);
+            println!("alpha {alpha:>4}: {q}_delevator sailtrim {s:.12} AVL FD {a:.12} rel {rel:.1e}");
+            assert!(rel <= 1e-6, "alpha {alpha}: {q}_delevator {s} vs AVL's FD {a}");
+            let reported = num(&run["avl_reported_per_deg"], q);
+            if (reported - a).abs() > 1e-4 * a.abs() {
+                avl_wrong += 1;
+            }
+        }
+    }
+    // The file still shows AVL's defect (Cm and CD at each alpha): if a new
+    // optvl fixes it, compare with its reported numbers again.
+    assert_eq!(avl_wrong, 6, "AVL's reported Cm/CD control derivatives");
 }
 
 #[test]
