@@ -271,8 +271,13 @@ fn cdcl_control_derivatives_are_the_derivatives_of_avls_own_forces() {
         ] {
             let s = s * per_deg;
             let rel = (s - a).abs() / a.abs().max(1e-4);
-            println!("alpha {alpha:>4}: {q}_delevator sailtrim {s:.12} AVL FD {a:.12} rel {rel:.1e}");
-            assert!(rel <= 1e-6, "alpha {alpha}: {q}_delevator {s} vs AVL's FD {a}");
+            println!(
+                "alpha {alpha:>4}: {q}_delevator sailtrim {s:.12} AVL FD {a:.12} rel {rel:.1e}"
+            );
+            assert!(
+                rel <= 1e-6,
+                "alpha {alpha}: {q}_delevator {s} vs AVL's FD {a}"
+            );
             let reported = num(&run["avl_reported_per_deg"], q);
             if (reported - a).abs() > 1e-4 * a.abs() {
                 avl_wrong += 1;
