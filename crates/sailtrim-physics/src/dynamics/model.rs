@@ -190,28 +190,9 @@ pub struct Outputs {
     pub sail_position_m: Vec3,
 }
 
-pub(crate) const TETHERED_STATES: [(&str, &str); 16] = [
-    ("balloon_east", "m"),
-    ("balloon_north", "m"),
-    ("balloon_altitude_offset", "m"),
-    ("balloon_velocity_east", "m/s"),
-    ("balloon_velocity_north", "m/s"),
-    ("balloon_velocity_up", "m/s"),
-    ("tether_angle_downwind", "rad"),
-    ("tether_angle_cross_wind", "rad"),
-    ("tether_rate_downwind", "rad/s"),
-    ("tether_rate_cross_wind", "rad/s"),
-    ("sail_rotation_chord_x", "rad"),
-    ("sail_rotation_span_y", "rad"),
-    ("sail_rotation_normal_z", "rad"),
-    ("sail_rate_chord_x", "rad/s"),
-    ("sail_rate_span_y", "rad/s"),
-    ("sail_rate_normal_z", "rad/s"),
-];
-
-/// The tethered states and, for a line with mass or drag, its chord's
-/// stretch from the trim length.
-pub(crate) const TETHERED_CABLE_STATES: [(&str, &str); 18] = [
+/// The tethered states: the first 16 for the straight line; a line with
+/// mass or drag adds its chord's stretch from the trim length and its rate.
+pub(crate) const TETHERED_STATES: [(&str, &str); 18] = [
     ("balloon_east", "m"),
     ("balloon_north", "m"),
     ("balloon_altitude_offset", "m"),
@@ -298,8 +279,8 @@ impl Model<'_> {
 
     pub fn state_names(&self) -> &'static [(&'static str, &'static str)] {
         match &self.config {
-            Configuration::Tethered(t) if t.cable.is_some() => &TETHERED_CABLE_STATES,
-            Configuration::Tethered(_) => &TETHERED_STATES,
+            Configuration::Tethered(t) if t.cable.is_some() => &TETHERED_STATES,
+            Configuration::Tethered(_) => &TETHERED_STATES[..16],
             Configuration::Free(_) => &FREE_STATES,
         }
     }
