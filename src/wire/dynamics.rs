@@ -255,7 +255,7 @@ impl From<&DynamicsReport> for Dynamics {
                     .enumerate()
                     .map(|(i, x)| mode(i, x, m))
                     .collect(),
-                cable_approximated: m.cable_approximated,
+                cable_approximated: m.cable_approximated(),
                 cable_axial_stiffness_n_m: m.cable_axial_stiffness_n_m,
                 trim_residual_mps2: Some(m.trim_residual_mps2),
                 failure: None,

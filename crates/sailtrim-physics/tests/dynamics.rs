@@ -71,7 +71,6 @@ fn hanging_point(p: &Problem, balloon_altitude_m: f64) -> OperatingPoint {
         elevator_rad: 0.0,
         wind_direction: Vec2::new(1.0, 0.0),
         cable: None,
-        cable_approximated: false,
     }
 }
 
@@ -800,14 +799,14 @@ fn a_nearly_weightless_cable_has_the_straight_lines_modes() {
     let (p, eq) = reference();
     let options = DynamicsOptions::default();
     let straight = dynamics::modes(&p, &eq, &InertiaInput::Estimate, &options).unwrap();
-    assert!(!straight.cable_approximated);
+    assert!(!straight.cable_approximated());
     assert_eq!(straight.cable_axial_stiffness_n_m, None);
     let mut q = p.clone();
     // 1 mg/m: 0.15 N of line on a 478 N tension.
     q.cable = Some(cable(1e-6, 0.0));
     let eq_q = q.solve(&SolverOptions::default()).unwrap();
     let light = dynamics::modes(&q, &eq_q, &InertiaInput::Estimate, &options).unwrap();
-    assert!(light.cable_approximated);
+    assert!(light.cable_approximated());
     assert!(light.trim_residual_mps2 < 1e-6);
     assert_eq!(light.state_names.len(), 18);
     let k = light.cable_axial_stiffness_n_m.expect("stiffness");

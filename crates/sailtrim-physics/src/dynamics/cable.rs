@@ -6,9 +6,10 @@
 //! march gives the chord `d` from the attachment to the top (the balloon) and
 //! the line's force on the balloon `F_B`. Quasi-static means the line takes
 //! the steady shape of its current ends at once: its own inertia, the drag
-//! of its own motion through the air and its waves are left out (the
-//! transverse waves of 15 km of line take minutes to travel it, see
-//! docs/physics.md §12). The dynamics needs the inverse map: the end forces
+//! of its own motion through the air and its waves are left out (valid for
+//! motions slower than the line's transverse wave time `L/√(T/μ)`, about
+//! 22 s for 15 km of 1 g/m line at 478 N; docs/physics.md §12 says which
+//! modes are not). The dynamics needs the inverse map: the end forces
 //! for given ends. Linearized about the trim,
 //!
 //! `δT₀ = J⁻¹·(δd − d_h·δh)`, `δF_B = B·δT₀ + b_h·δh`,
@@ -20,8 +21,9 @@
 //! chord's length is therefore a state of the model with a cable (the
 //! straight line keeps it fixed by construction).
 
-use nalgebra::Matrix3;
+use nalgebra::{Matrix3, Vector6};
 
+use super::linear::central_difference;
 use crate::atmosphere::{AtmosphereError, GravityModel};
 use crate::tether::{Cable, LineStart, integrate};
 use crate::vector::{Vec2, Vec3};
@@ -90,32 +92,25 @@ impl LineAtTrim<'_> {
         let t0 = self.bottom_tension_n;
         let h0 = self.bottom_altitude_m;
         let (d0, fb0) = self.ends(t0, h0)?;
-        // Fourth-order central differences: the march is smooth in both.
-        let dt = 1e-4 * t0.norm().max(1e-6);
-        let dh = 1.0;
-        let diff = |f: &dyn Fn(f64) -> Result<(Vec3, Vec3), AtmosphereError>,
-                    step: f64|
-         -> Result<(Vec3, Vec3), AtmosphereError> {
-            let (p1, q1) = f(step)?;
-            let (m1, n1) = f(-step)?;
-            let (p2, q2) = f(2.0 * step)?;
-            let (m2, n2) = f(-2.0 * step)?;
-            let c = 1.0 / (12.0 * step);
-            Ok((
-                ((p1 - m1) * 8.0 - (p2 - m2)) * c,
-                ((q1 - n1) * 8.0 - (q2 - n2)) * c,
-            ))
+        // Fourth-order central differences of (chord, balloon force): the
+        // march is smooth in both the pull and the altitude.
+        let both = |t: Vec3, h: f64| -> Result<Vector6<f64>, AtmosphereError> {
+            let (d, f) = self.ends(t, h)?;
+            Ok(Vector6::new(d.x, d.y, d.z, f.x, f.y, f.z))
         };
+        let dt = 1e-4 * t0.norm().max(1e-6);
         let mut j = Matrix3::zeros();
         let mut b = Matrix3::zeros();
         for k in 0..3 {
             let mut e = Vec3::zeros();
             e[k] = 1.0;
-            let (dd, db) = diff(&|s| self.ends(t0 + e * s, h0), dt)?;
-            j.set_column(k, &dd);
-            b.set_column(k, &db);
+            let col = central_difference(|s| both(t0 + e * s, h0), dt)?;
+            j.set_column(k, &col.fixed_rows::<3>(0));
+            b.set_column(k, &col.fixed_rows::<3>(3));
         }
-        let (d_h, b_h) = diff(&|s| self.ends(t0, h0 + s), dh)?;
+        let col = central_difference(|s| both(t0, h0 + s), 1.0)?;
+        let (d_h, b_h): (Vec3, Vec3) =
+            (col.fixed_rows::<3>(0).into(), col.fixed_rows::<3>(3).into());
         let stiffness = j.try_inverse().ok_or(CableLawError::Singular)?;
         if stiffness.iter().any(|v| !v.is_finite()) {
             return Err(CableLawError::Singular);

@@ -20,6 +20,15 @@ use nalgebra::{Complex, DMatrix, DVector};
 use super::model::{Configuration, Model};
 use super::{DynamicsError, Mode, ModeComponent, MotionShare};
 
+/// The fourth-order central difference `f'(0) ≈ [8(f(h) − f(−h)) − (f(2h) −
+/// f(−2h))]/12h` of a vector-valued `f`.
+pub(crate) fn central_difference<T, E>(f: impl Fn(f64) -> Result<T, E>, h: f64) -> Result<T, E>
+where
+    T: std::ops::Sub<Output = T> + std::ops::Mul<f64, Output = T>,
+{
+    Ok((f(h)? - f(-h)?) * (8.0 / (12.0 * h)) - (f(2.0 * h)? - f(-2.0 * h)?) * (1.0 / (12.0 * h)))
+}
+
 /// `A = ∂f/∂x` at `x0`, n × n over all states.
 pub(crate) fn state_matrix(
     model: &Model,
@@ -41,11 +50,10 @@ pub(crate) fn state_matrix(
         };
         let f = |s: f64| -> Result<DVector<f64>, DynamicsError> {
             let mut x = x0.clone();
-            x[j] += s * h;
+            x[j] += s;
             Ok(model.derivative(&x, zero)?.0)
         };
-        let col =
-            (f(1.0)? - f(-1.0)?) * (8.0 / (12.0 * h)) - (f(2.0)? - f(-2.0)?) * (1.0 / (12.0 * h));
+        let col = central_difference(f, h)?;
         a.set_column(j, &col);
     }
     Ok(a)

@@ -132,11 +132,10 @@ pub struct OperatingPoint {
     pub elevator_rad: f64,
     /// Wind direction at the balloon (east, north; unit): the "along the wind" axis.
     pub wind_direction: Vec2,
-    /// A line with mass or drag: where its quasi-static stiffness is taken.
+    /// A line with mass or drag, which enters as its quasi-static end-force
+    /// law (the line's own inertia and motion left out): where that law is
+    /// taken. `None` for the straight massless line.
     pub cable: Option<CableTrim>,
-    /// True when a cable with mass or drag enters as its quasi-static
-    /// end-force law (the line's own inertia and motion left out).
-    pub cable_approximated: bool,
 }
 
 /// The ends of a line with mass or drag at the trim.
@@ -163,7 +162,6 @@ impl OperatingPoint {
             elevator_rad: s.elevator_rad,
             wind_direction: ox,
             cable: None,
-            cable_approximated: false,
         };
         if let Some(line) = &s.cable {
             // The chord from the balloon to the attachment.
@@ -178,7 +176,6 @@ impl OperatingPoint {
                 pull_on_sail_n: -s.tension_at_sail_n,
                 attachment_altitude_m: s.tether_point_altitude_m,
             });
-            point.cable_approximated = true;
         }
         point
     }
@@ -258,9 +255,8 @@ pub struct Modes {
     /// The states the eigenproblem keeps (indices into the state names).
     pub active_states: Vec<usize>,
     pub inertia: Inertia,
-    /// A cable with mass or drag entered as its quasi-static end-force law.
-    pub cable_approximated: bool,
-    /// The cable's stiffness along its chord at the trim, N/m.
+    /// With a cable of mass or drag (its quasi-static end-force law): its
+    /// stiffness along the chord at the trim, N/m; `None` for the straight line.
     pub cable_axial_stiffness_n_m: Option<f64>,
     /// Largest acceleration the equations leave at the trim, m/s².
     pub trim_residual_mps2: f64,
@@ -270,7 +266,6 @@ pub struct Modes {
 pub struct Dynamics<'a> {
     model: Model<'a>,
     inertia: Inertia,
-    cable_approximated: bool,
     trim_residual_mps2: f64,
 }
 
@@ -341,6 +336,14 @@ fn rigid_body(
         reference_arm_body_m: geometry_to_body(reference - cm),
         center_of_mass_m: cm,
     })
+}
+
+impl Modes {
+    /// Whether a cable with mass or drag entered as its quasi-static
+    /// end-force law (see [`cable`]).
+    pub fn cable_approximated(&self) -> bool {
+        self.cable_axial_stiffness_n_m.is_some()
+    }
 }
 
 impl<'a> Dynamics<'a> {
@@ -431,14 +434,10 @@ impl<'a> Dynamics<'a> {
             body_to_enu0: point.body_to_enu,
             config: Configuration::Tethered(tether),
         };
-        Self::checked(model, inertia, point.cable_approximated)
+        Self::checked(model, inertia)
     }
 
-    fn checked(
-        model: Model<'a>,
-        inertia: Inertia,
-        cable_approximated: bool,
-    ) -> Result<Dynamics<'a>, DynamicsError> {
+    fn checked(model: Model<'a>, inertia: Inertia) -> Result<Dynamics<'a>, DynamicsError> {
         let x0 = DVector::zeros(model.state_count());
         let (dx, _) = model.derivative(&x0, Vec3::zeros())?;
         let residual = model.residual_acceleration(&dx);
@@ -450,7 +449,6 @@ impl<'a> Dynamics<'a> {
         Ok(Dynamics {
             model,
             inertia,
-            cable_approximated,
             trim_residual_mps2: residual,
         })
     }
@@ -480,7 +478,6 @@ impl<'a> Dynamics<'a> {
             state_matrix: a,
             active_states: self.model.active_states(),
             inertia: self.inertia.clone(),
-            cable_approximated: self.cable_approximated,
             cable_axial_stiffness_n_m: match &self.model.config {
                 Configuration::Tethered(t) => t.cable.as_ref().map(|c| c.axial_stiffness_n_m()),
                 Configuration::Free(_) => None,
@@ -710,7 +707,7 @@ pub fn free_flight_modes(
     let force = r.inverse() * (-Vec3::new(dx[3], dx[4], dx[5]) * inertia.mass_kg);
     let moment = -(body.inertia_body * Vec3::new(dx[9], dx[10], dx[11]));
     let model = build(alpha, elevator, force, moment);
-    let dynamics = Dynamics::checked(model, inertia.clone(), false)?;
+    let dynamics = Dynamics::checked(model, inertia.clone())?;
     Ok(FreeFlightModes {
         modes: dynamics.modes()?,
         alpha_rad: alpha,
