@@ -334,7 +334,7 @@ fn avl_geometry(path: &std::path::Path) -> Result<Geometry, CliError> {
     };
     // Other errors are the request's to report (with their line), once the
     // geometry is converted.
-    if let Err(AvlError::MissingAirfoil { line, file }) = parse_avl_with(&text, &read)
+    if let Err(AvlError::MissingAirfoil { line, file, .. }) = parse_avl_with(&text, &read)
         && let Some((tried, source)) = unreadable.borrow_mut().remove(&file)
     {
         return Err(CliError::Airfoil {

@@ -1051,6 +1051,7 @@ fn glider_airfoils() -> Value {
         "naca2412.dat": avl_data("issue12/naca2412.dat"),
         "naca6409_plain.dat": avl_data("issue12/naca6409_plain.dat"),
         "naca4415_clockwise.dat": avl_data("issue12/naca4415_clockwise.dat"),
+        "fuselage.dat": avl_data("issue12/fuselage.dat"),
     })
 }
 
@@ -1061,17 +1062,21 @@ fn glider_request(airfoils: Value) -> Value {
     })
 }
 
-/// AVL 3.52's run of `name` at its first α (without its BODY when it has one:
-/// what sailtrim models, with a warning).
+/// The glider with these airfoil files over `/v1/aero`: a 422, its problem.
+async fn glider_refused(airfoils: Value) -> Value {
+    let (status, _, body) = call(
+        config(),
+        post("/v1/aero", &glider_request(airfoils).to_string()),
+    )
+    .await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+    json_of(&body)
+}
+
+/// AVL 3.52's run of `name` at its first α (bodies included).
 fn avl_reference_run(name: &str) -> Value {
     let refs: Value = serde_json::from_str(&avl_data("issue12/reference.json")).unwrap();
-    let case = &refs["cases"][name];
-    let avl = if case["without_body"].is_object() {
-        &case["without_body"]
-    } else {
-        case
-    };
-    avl["runs"][0].clone()
+    refs["cases"][name]["runs"][0].clone()
 }
 
 #[tokio::test]
@@ -1148,13 +1153,19 @@ async fn an_avl_aircraft_with_airfoil_files_gives_avls_numbers_over_the_api_with
             "{q}: sailtrim {s}, AVL 3.52 {a}, relative {rel:.1e}"
         );
     }
-    // CD: the Trefftz-plane drag plus the header's CDp (AVL's CDv here);
-    // AVL's own CDtot holds its near-field induced drag instead.
-    let cd = v["coefficients"]["CD"].as_f64().unwrap();
-    let avl_cd = avl["CDff"].as_f64().unwrap() + avl["CDv"].as_f64().unwrap();
-    assert!((cd - avl_cd).abs() <= 1e-4 * avl_cd, "CD {cd} vs {avl_cd}");
+    // CD: the Trefftz-plane drag, the header's CDp (AVL's CDv here) and the
+    // body's drag; AVL's own CDtot holds its near-field induced drag instead.
+    let c = &v["coefficients"];
+    let near_field = c["CD"].as_f64().unwrap() - c["CDi"].as_f64().unwrap()
+        + c["CDi_near_field"].as_f64().unwrap();
+    let avl_cd = avl["CD"].as_f64().unwrap();
+    assert!(
+        (near_field - avl_cd).abs() <= 1e-4 * avl_cd,
+        "CD (near field) {near_field} vs {avl_cd}"
+    );
 
-    // The fuselage is not modelled, and the answer says so, by line.
+    // The fuselage is modelled as AVL's slender body, and the answer says
+    // so, by line.
     let warnings = v["warnings"].as_array().expect("warnings");
     let body_line = avl_data("issue12/a1_glider.avl")
         .lines()
@@ -1169,10 +1180,20 @@ async fn an_avl_aircraft_with_airfoil_files_gives_avls_numbers_over_the_api_with
         body[0]["message"]
             .as_str()
             .unwrap()
-            .contains("not modelled"),
+            .contains("slender body"),
         "{}",
         body[0]
     );
+
+    // Without the body's file: a 422 at its entry of `airfoils`, naming the
+    // BFILE line.
+    let mut airfoils = glider_airfoils();
+    airfoils.as_object_mut().unwrap().remove("fuselage.dat");
+    let v = glider_refused(airfoils).await;
+    let error = &v["errors"][0];
+    assert_eq!(error["pointer"], "/geometry/airfoils/fuselage.dat", "{v}");
+    let message = error["message"].as_str().unwrap();
+    assert!(message.contains("BFILE \"fuselage.dat\""), "{message}");
 }
 
 #[tokio::test]
@@ -1212,13 +1233,7 @@ async fn a_missing_airfoil_file_is_422_naming_the_afile_line_and_the_file() {
     // Airfoil text that is not an airfoil: the same place, with the reason.
     let mut airfoils = glider_airfoils();
     airfoils["naca2412.dat"] = json!("not an airfoil\n");
-    let (status, _, body) = call(
-        config(),
-        post("/v1/aero", &glider_request(airfoils).to_string()),
-    )
-    .await;
-    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
-    let v = json_of(&body);
+    let v = glider_refused(airfoils).await;
     assert_eq!(
         v["errors"][0]["pointer"], "/geometry/airfoils/naca2412.dat",
         "{v}"

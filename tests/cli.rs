@@ -243,8 +243,8 @@ fn an_avl_file_reads_its_airfoil_files_beside_it_and_gives_avls_numbers_with_war
     ));
     let refs: Value =
         serde_json::from_str(&std::fs::read_to_string(issue12("reference.json")).unwrap()).unwrap();
-    // AVL 3.52 on the same file without its BODY (which sailtrim does not model).
-    let avl = refs["cases"]["a1_glider.avl"]["without_body"]["runs"]
+    // AVL 3.52 on the same file, its BODY included.
+    let avl = refs["cases"]["a1_glider.avl"]["runs"]
         .as_array()
         .unwrap()
         .iter()

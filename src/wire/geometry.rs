@@ -360,6 +360,7 @@ impl Geometry {
         }
         Ok(ConvertedGeometry {
             geometry: physics::Geometry {
+                bodies: Vec::new(),
                 surfaces: out,
                 reference: physics::Reference {
                     area_m2: reference.area_m2,
@@ -450,6 +451,7 @@ fn geometry_error(e: &GeometryError, base: &str) -> InputError {
         section,
         control,
         field,
+        ..
     } = e.location();
     let mut p = base.to_string();
     if let Some(s) = surface {
@@ -494,17 +496,23 @@ fn message_without_location(e: &GeometryError) -> String {
 /// (the message names the line).
 fn avl_error(e: &AvlError, base: &str) -> InputError {
     match e {
-        AvlError::MissingAirfoil { line, file } => InputError::field(
+        AvlError::MissingAirfoil {
+            line,
+            keyword,
+            file,
+        } => InputError::field(
             format!("{base}/airfoils/{}", pointer_token(file)),
             format!(
-                "AVL file line {line}: AFILE \"{file}\": no text was given for this airfoil file; \
+                "AVL file line {line}: {keyword} \"{file}\": no text was given for this file; \
                  add it to `airfoils` under the name \"{file}\""
             ),
         ),
-        AvlError::Airfoil { file, keyword, .. } if keyword == "AFILE" => InputError::field(
-            format!("{base}/airfoils/{}", pointer_token(file)),
-            format!("AVL file: {e}"),
-        ),
+        AvlError::Airfoil { file, keyword, .. } if keyword == "AFILE" || keyword == "BFILE" => {
+            InputError::field(
+                format!("{base}/airfoils/{}", pointer_token(file)),
+                format!("AVL file: {e}"),
+            )
+        }
         _ => InputError::field(format!("{base}/avl"), format!("AVL file: {e}")),
     }
 }

@@ -50,7 +50,7 @@ pub struct AnalysisResponse {
     /// With `"dynamics": true`: the inertia used and the modes about the trim.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dynamics: Option<Dynamics>,
-    /// What the request was accepted with but is approximated (e.g. an AVL BODY, which is not modelled, or the linearisation of an AVL ST listing), in input order; empty when nothing is.
+    /// What the request was accepted with but is approximated (e.g. an AVL BODY, modelled as AVL's slender body, or the linearisation of an AVL ST listing), in input order; empty when nothing is.
     #[serde(default)]
     pub warnings: Vec<Warning>,
 }

@@ -263,7 +263,7 @@ pub struct VlmResponse {
     pub mach: f64,
     /// Whether the loads include the trailing-leg forces (the request's `trailing_leg_forces`).
     pub trailing_leg_forces: bool,
-    /// What the input was accepted with but is approximated (e.g. an AVL BODY, which is not modelled), in input order; empty when nothing is.
+    /// What the input was accepted with but is approximated (e.g. an AVL BODY, modelled as AVL's slender body), in input order; empty when nothing is.
     #[serde(default)]
     pub warnings: Vec<Warning>,
 }

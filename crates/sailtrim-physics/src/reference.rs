@@ -158,6 +158,7 @@ pub fn rectangular_plate(spanwise_panels: usize, chordwise_panels: usize) -> Geo
         options: Default::default(),
     };
     Geometry {
+        bodies: Vec::new(),
         surfaces: vec![Surface {
             name: "wing".into(),
             sections: vec![section(-3.0), section(3.0)],

@@ -350,23 +350,135 @@ fn an_unsupported_keyword_is_reported_with_its_line() {
     ));
 }
 
+/// A body's file: a closed body of revolution 2 m long, 0.3 m across,
+/// tail first over the top (the layout of an airfoil file).
+fn body_file() -> String {
+    let mut text = String::from("pod\n");
+    let n = 40;
+    for k in 0..=2 * n {
+        let t = std::f64::consts::PI * k as f64 / n as f64;
+        let x = 1.0 + t.cos();
+        let y = 0.15 * t.sin();
+        text.push_str(&format!("{x:.9} {y:.9}\n"));
+    }
+    text
+}
+
+fn with_body(iysym: i32, body: &str) -> String {
+    format!(
+        "{}SURFACE\nWing\n4 1 8 1\nSECTION\n0 0 0 1 0\nSECTION\n0 4 0 1 0\nBODY\nPod\n{body}",
+        header(iysym)
+    )
+}
+
+fn parse_with_body(text: &str) -> Result<AvlFile, AvlError> {
+    let file = |name: &str| (name == "pod.dat").then(body_file);
+    sailtrim_physics::geometry::avl::parse_avl_with(text, &file)
+}
+
 #[test]
-fn a_body_is_skipped_with_a_warning_that_names_it() {
-    let text = format!(
-        "{}BODY\nFuselage\n15 1.0\nTRANSLATE\n-1 0 0\nBFILE\nfuse.dat\nSURFACE\nWing\n4 1 8 1\n\
-         SECTION\n0 0 0 1 0\nSECTION\n0 4 0 1 0\n",
-        header(0)
+fn a_body_is_laid_as_avls_makebody_does_with_a_warning_that_names_it() {
+    let text = with_body(
+        0,
+        "15 1.0\nTRANSLATE\n-1 0.5 0.1\nSCALE\n1.5 1 4\nBFILE\npod.dat\n",
     );
-    let f = parse_ok(&text);
+    let f = parse_with_body(&text).unwrap();
     assert_eq!(f.geometry.surfaces.len(), 1);
-    assert_eq!(f.warnings.len(), 1);
-    let w = &f.warnings[0];
-    assert_eq!((w.line, w.keyword.as_str()), (6, "BODY"));
+    let [body] = f.geometry.bodies.as_slice() else {
+        panic!("{:?}", f.geometry.bodies)
+    };
+    assert_eq!(body.nodes_m.len(), 15);
+    // Nose to tail over Xscale × the file's length, at Ytrans, the thread
+    // line (here 0) moved by Ztrans; the radius scaled by √(Yscale·Zscale).
+    assert!((body.nodes_m[0] - Vec3::new(-1.0, 0.5, 0.1)).norm() < 1e-9);
+    assert!((body.nodes_m[14] - Vec3::new(2.0, 0.5, 0.1)).norm() < 1e-9);
+    assert_eq!(body.radii_m[0], 0.0);
+    // Cosine spacing: the middle node at the file's x = 1, its radius 0.15·2.
     assert!(
-        w.message.contains("\"Fuselage\" is not modelled"),
+        (body.nodes_m[7].x - 0.5).abs() < 1e-9,
+        "{}",
+        body.nodes_m[7]
+    );
+    assert!((body.radii_m[7] - 0.3).abs() < 1e-4, "{}", body.radii_m[7]);
+    let w = f.warnings.iter().find(|w| w.keyword == "BODY").unwrap();
+    assert_eq!(w.line, 13);
+    assert!(
+        w.message
+            .contains("\"Pod\" is modelled as AVL 3.52's slender body"),
         "{}",
         w.message
     );
+
+    // YDUPLICATE makes a mirrored body; iYsym = 1 mirrors a body off the
+    // plane the same way, and one on it stays one body.
+    let dup = with_body(
+        0,
+        "15 1.0\nTRANSLATE\n0 0.5 0\nYDUPLICATE\n0.0\nBFILE\npod.dat\n",
+    );
+    let sym = with_body(1, "15 1.0\nTRANSLATE\n0 0.5 0\nBFILE\npod.dat\n");
+    let (dup, sym) = (
+        parse_with_body(&dup).unwrap(),
+        parse_with_body(&sym).unwrap(),
+    );
+    assert_eq!(dup.geometry.bodies.len(), 2);
+    assert_eq!(dup.geometry.bodies, sym.geometry.bodies);
+    assert!((dup.geometry.bodies[1].nodes_m[3].y + 0.5).abs() < 1e-12);
+    let centre = parse_with_body(&with_body(1, "15 1.0\nBFILE\npod.dat\n")).unwrap();
+    assert_eq!(centre.geometry.bodies.len(), 1);
+    assert_eq!(centre.geometry.bodies[0].strength, 1.0);
+    // Near the plane (within 0.1 % of its length): two halves, as AVL's SDFAC.
+    let near = parse_with_body(&with_body(
+        1,
+        "15 1.0\nTRANSLATE\n0 0.001 0\nBFILE\npod.dat\n",
+    ))
+    .unwrap();
+    assert_eq!(near.geometry.bodies.len(), 2);
+    assert!(near.geometry.bodies.iter().all(|b| b.strength == 0.5));
+
+    // BSEC is read and not used (as in AVL 3.52), with a warning; more than
+    // AVL's 101 nodes are cut to 101, with a warning.
+    let f = parse_with_body(&with_body(0, "150 1.0\nBSEC\n0 0 0 0.1\nBFILE\npod.dat\n")).unwrap();
+    assert_eq!(f.geometry.bodies[0].nodes_m.len(), 101);
+    assert!(
+        f.warnings
+            .iter()
+            .any(|w| w.keyword == "BSEC" && w.line == 16)
+    );
+    assert!(
+        f.warnings
+            .iter()
+            .any(|w| w.keyword == "BODY" && w.message.contains("101"))
+    );
+}
+
+#[test]
+fn a_body_that_avl_cannot_shape_is_refused_at_its_line() {
+    // No BFILE: AVL 3.52 leaves the shape undefined.
+    let e = parse_with_body(&with_body(0, "15 1.0\nTRANSLATE\n0 0 0\n")).unwrap_err();
+    assert!(
+        matches!(&e, AvlError::Invalid { line: 13, reason } if reason.contains("no BFILE")),
+        "{e:?}"
+    );
+    // A BFILE whose text is not given names its line, keyword and file.
+    let e = parse_with_body(&with_body(0, "15 1.0\nBFILE\nother.dat\n")).unwrap_err();
+    assert_eq!(
+        e,
+        AvlError::MissingAirfoil {
+            line: 17,
+            keyword: "BFILE".into(),
+            file: "other.dat".into()
+        }
+    );
+    // YDUPLICATE of a body under iYsym = 1, or onto itself on y = 0.
+    let e =
+        parse_with_body(&with_body(1, "15 1.0\nYDUPLICATE\n0.0\nBFILE\npod.dat\n")).unwrap_err();
+    assert!(matches!(e, AvlError::Invalid { line: 17, .. }), "{e:?}");
+    let e =
+        parse_with_body(&with_body(0, "15 1.0\nYDUPLICATE\n0.0\nBFILE\npod.dat\n")).unwrap_err();
+    assert!(matches!(e, AvlError::Invalid { line: 17, .. }), "{e:?}");
+    // A spacing parameter outside AVL's range.
+    let e = parse_with_body(&with_body(0, "15 4.5\nBFILE\npod.dat\n")).unwrap_err();
+    assert!(matches!(e, AvlError::Invalid { line: 15, .. }), "{e:?}");
 }
 
 #[test]
@@ -380,6 +492,7 @@ fn an_afile_without_its_text_names_the_line_and_the_file() {
         parse_err(&text),
         AvlError::MissingAirfoil {
             line: line_of(&text, "\"my foil.dat\""),
+            keyword: "AFILE".into(),
             file: "my foil.dat".into()
         }
     );

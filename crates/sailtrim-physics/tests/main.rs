@@ -10,4 +10,5 @@ mod dynamics;
 mod equilibrium;
 mod optimum;
 mod vlm;
+mod vlm_body;
 mod vlm_budget;

@@ -81,6 +81,7 @@ fn control(name: &str, hinge: f64) -> SectionControl {
 fn rectangle(aspect_ratio: f64, span_panels: usize, chord_panels: usize) -> Geometry {
     let b = aspect_ratio;
     Geometry {
+        bodies: Vec::new(),
         surfaces: vec![surface(
             vec![
                 section(v(0.0, -b / 2.0, 0.0), 1.0),
@@ -222,6 +223,7 @@ fn elliptic_wing(ar: f64, n: usize) -> Geometry {
     let mut wing = surface(sections, n, 12, Spacing::Cosine);
     wing.spanwise_spacing = Spacing::Uniform;
     Geometry {
+        bodies: Vec::new(),
         surfaces: vec![wing],
         reference: reference(PI * b / 4.0, 1.0, b, Vec3::zeros()),
     }
@@ -318,6 +320,7 @@ fn warren_12(span_panels_per_half: usize, chord_panels: usize, spacing: Spacing)
     );
     wing.mirror_y_m = Some(0.0);
     Geometry {
+        bodies: Vec::new(),
         surfaces: vec![wing],
         reference: reference(2.0 * semispan, 1.0, 2.0 * semispan, Vec3::zeros()),
     }
@@ -383,6 +386,7 @@ fn warren_12_matches_published_and_avl_derivatives() {
 
 fn bertin_smith(span_panels: usize, chord_panels: usize, spacing: Spacing) -> Geometry {
     Geometry {
+        bodies: Vec::new(),
         surfaces: vec![surface(
             vec![
                 section(v(2.5, -2.5, 0.0), 1.0),
@@ -463,6 +467,7 @@ fn simplewing(
     wing.chordwise_spacing = chord_spacing;
     wing.mirror_y_m = Some(0.0);
     Geometry {
+        bodies: Vec::new(),
         surfaces: vec![wing],
         reference: reference(30.0, 2.0, 15.0, v(0.5, 0.0, 0.0)),
     }
@@ -606,6 +611,7 @@ fn asymmetric_geometry() -> Geometry {
         )
     };
     Geometry {
+        bodies: Vec::new(),
         surfaces: vec![wing, tail],
         reference: reference(4.5, 1.0, 4.0, v(0.4, 0.7, 0.1)),
     }
@@ -770,6 +776,7 @@ fn mirroring_a_half_wing_builds_the_mirror_image_of_it() {
             let mut half = half_wing(spacing, spanwise_panels);
             half.mirror_y_m = Some(0.0);
             let g = Geometry {
+                bodies: Vec::new(),
                 surfaces: vec![half],
                 reference: reference(3.9, 0.8, 4.5, v(0.3, 0.0, 0.0)),
             };
@@ -820,6 +827,7 @@ fn a_mirrored_half_wing_equals_the_full_wing_built_explicitly() {
     half.mirror_y_m = Some(0.0);
     let reference = reference(3.9, 0.8, 4.5, v(0.3, 0.0, 0.0));
     let mirrored = Geometry {
+        bodies: Vec::new(),
         surfaces: vec![half.clone()],
         reference,
     };
@@ -844,6 +852,7 @@ fn a_mirrored_half_wing_equals_the_full_wing_built_explicitly() {
     right.remove(0);
     sections.extend(right);
     let full = Geometry {
+        bodies: Vec::new(),
         surfaces: vec![Surface {
             sections,
             spanwise_panels: 24,
@@ -989,6 +998,7 @@ fn lift_converges_as_the_lattice_is_refined() {
             );
             wing.mirror_y_m = Some(0.0);
             let g = Geometry {
+                bodies: Vec::new(),
                 surfaces: vec![wing],
                 reference: reference(8.4, 1.1, 8.0, v(0.4, 0.0, 0.0)),
             };
@@ -1441,6 +1451,7 @@ fn a_surface_mirrored_onto_itself_makes_a_singular_system() {
     );
     fin.mirror_y_m = Some(0.0);
     let g = Geometry {
+        bodies: Vec::new(),
         surfaces: vec![fin],
         reference: reference(1.7, 0.85, 2.0, Vec3::zeros()),
     };

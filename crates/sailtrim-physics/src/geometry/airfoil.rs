@@ -216,6 +216,27 @@ impl Airfoil {
         Ok(SlopeTable { x: xa, slope })
     }
 
+    /// The contour read as an AVL body's side view (`BFILE`): `GETCAM`
+    /// without normalisation at AVL's 50 stations, in the file's units: the
+    /// x stations, the thread line (the mean line) and the diameter (upper
+    /// minus lower), as ainput.f's `BFIL` branch takes them.
+    pub(crate) fn body_line(&self) -> Result<ContourLine, AirfoilError> {
+        let line = getcam(&self.x, &self.y, 50, false)?;
+        let bad = line
+            .x
+            .iter()
+            .chain(&line.camber)
+            .chain(&line.thickness)
+            .any(|v| !v.is_finite())
+            || line.x.windows(2).any(|w| w[1] <= w[0]);
+        if bad {
+            return Err(AirfoilError::Degenerate(
+                "no body shape could be taken from these coordinates (no nose found)".into(),
+            ));
+        }
+        Ok(line)
+    }
+
     /// [`Airfoil::camber_slopes`] as a [`super::Camber`].
     pub fn camber(&self, x_min: f64, x_max: f64) -> Result<super::Camber, AirfoilError> {
         Ok(super::Camber::Table(Arc::new(
@@ -226,6 +247,24 @@ impl Airfoil {
 
 /// AVL's `GETCAM` with `LNORM = .TRUE.`: `nc` points of the mean line.
 fn mean_line(x0: &[f64], y0: &[f64], nc: usize) -> Result<(Vec<f64>, Vec<f64>), AirfoilError> {
+    let line = getcam(x0, y0, nc, true)?;
+    Ok((line.x, line.camber))
+}
+
+/// The stations, mean line and thickness AVL's `GETCAM` takes from a contour.
+pub(crate) struct ContourLine {
+    pub x: Vec<f64>,
+    pub camber: Vec<f64>,
+    /// Upper minus lower surface; 0 at the leading edge.
+    pub thickness: Vec<f64>,
+}
+
+/// AVL's `GETCAM` (airutil.f): at `nc` cosine-spaced stations from the
+/// leading edge (the leftmost point of the arc-length spline) to the
+/// trailing edge (the mean of the first and last points), the mean and the
+/// difference of the upper and lower surfaces; with `normalise` (`LNORM`)
+/// the contour is first scaled to unit chord with its leading edge at 0.
+fn getcam(x0: &[f64], y0: &[f64], nc: usize, normalise: bool) -> Result<ContourLine, AirfoilError> {
     let n = x0.len();
     let mut x = x0.to_vec();
     let mut y = y0.to_vec();
@@ -236,7 +275,6 @@ fn mean_line(x0: &[f64], y0: &[f64], nc: usize) -> Result<(Vec<f64>, Vec<f64>), 
     let xp = segment_spline(&x, &s);
     let yp = segment_spline(&y, &s);
     let mut sle = leading_edge(&x, &xp, &s);
-    // NORMIT: unit chord, leading edge at x = 0 (the derivatives dX/dS keep).
     let xle = seval(sle, &x, &xp, &s);
     let xte = 0.5 * (x[0] + x[n - 1]);
     if xte - xle == 0.0 {
@@ -244,18 +282,26 @@ fn mean_line(x0: &[f64], y0: &[f64], nc: usize) -> Result<(Vec<f64>, Vec<f64>), 
             "the leading and trailing edges coincide".into(),
         ));
     }
-    let dnorm = 1.0 / (xte - xle);
-    for i in 0..n {
-        x[i] = (x[i] - xle) * dnorm;
-        y[i] *= dnorm;
-        s[i] *= dnorm;
+    if normalise {
+        // NORMIT: unit chord, leading edge at x = 0 (the derivatives dX/dS keep).
+        let dnorm = 1.0 / (xte - xle);
+        for i in 0..n {
+            x[i] = (x[i] - xle) * dnorm;
+            y[i] *= dnorm;
+            s[i] *= dnorm;
+        }
+        sle *= dnorm;
     }
-    sle *= dnorm;
     let xle = seval(sle, &x, &xp, &s);
     let yle = seval(sle, &y, &yp, &s);
     let xte = 0.5 * (x[0] + x[n - 1]);
-    let mut xc = vec![xle];
-    let mut yc = vec![yle];
+    let mut line = ContourLine {
+        x: vec![xle],
+        camber: vec![yle],
+        thickness: vec![0.0],
+    };
+    // The side offsets are absolute arc lengths, in file units when not
+    // normalised, as in AVL.
     let mut su = sle - 0.01;
     let mut sl = sle + 0.01;
     let fnc1 = (nc - 1) as f64;
@@ -266,10 +312,11 @@ fn mean_line(x0: &[f64], y0: &[f64], nc: usize) -> Result<(Vec<f64>, Vec<f64>), 
         let yu = seval(su, &y, &yp, &s);
         sl = sinvrt(sl, xout, &x, &xp, &s);
         let yl = seval(sl, &y, &yp, &s);
-        xc.push(xout);
-        yc.push(0.5 * (yu + yl));
+        line.x.push(xout);
+        line.camber.push(0.5 * (yu + yl));
+        line.thickness.push(yu - yl);
     }
-    Ok((xc, yc))
+    Ok(line)
 }
 
 /// spline.f `SCALC`.

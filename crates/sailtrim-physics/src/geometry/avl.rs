@@ -4,7 +4,7 @@
 //! [`parse_avl_with`] reads the text of a file (it never opens one; airfoil
 //! files come from the caller) and follows AVL's `INPUT` (ainput.f) and the
 //! user primer `avl_doc.txt`, section *Geometry Input File*. Every line is
-//! understood, or skipped with a [`Warning`] (a BODY), or an [`AvlError`]
+//! understood (with a [`Warning`] where sailtrim approximates), or an [`AvlError`]
 //! naming it (1-based line numbers of the original text). Anything accepted
 //! but approximated, or where sailtrim's answer may differ from AVL's, is a
 //! [`Warning`] in [`AvlFile::warnings`]: the one place the edge reads them.
@@ -68,7 +68,7 @@
 //! | `CLAF` | `CLaf` | [`SectionOptions::lift_slope_factor`]; outside 0 … 2 it is 1, with a warning, as AVL does |
 //! | `CONTROL` | `name [gain Xhinge XYZhvec SgnDup]` | a [`SectionControl`] on the last SECTION (AVL's defaults 1, 0, 0 0 0, 1) |
 //! | `DESIGN` | `name [weight]` | nothing, with a warning: AVL's design variables are 0 unless set |
-//! | `BODY` (with `BSEC`, `TRANSLATE`, `SCALE`, `YDUPLICATE`, `BFILE`) | name; `Nbody Bspace` | skipped, with a warning that the body is not modelled |
+//! | `BODY` (with `TRANSLATE`, `SCALE`, `YDUPLICATE`, `BFILE`, `BSEC`) | name; `Nbody Bspace` | a [`Body`] laid as AVL 3.52's `MAKEBODY` lays it from the BFILE (the caller gives its text, as for AFILE), with a warning; `BSEC` is read and unused, as in AVL |
 //!
 //! SCALE, TRANSLATE and ANGLE act on the whole surface wherever they appear in
 //! it; if one appears twice the last one counts (avl_doc). A non-zero hinge
@@ -117,11 +117,12 @@
 
 use std::sync::Arc;
 
-use super::airfoil::{Airfoil, AirfoilError, AirfoilFormat};
-use super::camber::SlopeTable;
+use super::airfoil::{Airfoil, AirfoilError, AirfoilFormat, ContourLine};
+use super::camber::{SlopeTable, akima};
 use super::{
-    Camber, CdClPolar, Geometry, GeometryError, GeometryLimits, Reference, Section, SectionControl,
-    SectionOptions, SegmentStrips, Spacing, SpanwiseLayout, Surface, SurfaceOptions,
+    Body, Camber, CdClPolar, Geometry, GeometryError, GeometryLimits, Reference, Section,
+    SectionControl, SectionOptions, SegmentStrips, Spacing, SpanwiseLayout, Surface,
+    SurfaceOptions,
 };
 use crate::vector::Vec3;
 
@@ -165,9 +166,13 @@ pub enum AvlError {
         keyword: String,
         reason: String,
     },
-    /// An `AFILE` whose file text the caller did not provide.
-    #[error("line {line}: AFILE \"{file}\": no text was given for this airfoil file")]
-    MissingAirfoil { line: usize, file: String },
+    /// An `AFILE` (or a body's `BFILE`) whose file text the caller did not provide.
+    #[error("line {line}: {keyword} \"{file}\": no text was given for this file")]
+    MissingAirfoil {
+        line: usize,
+        keyword: String,
+        file: String,
+    },
     /// An airfoil (an `AFILE`'s file, or `AIRFOIL` coordinates) that could not be used.
     #[error("line {line}: {keyword} \"{file}\": {source}")]
     Airfoil {
@@ -323,8 +328,11 @@ pub fn parse_avl_within(
 
     let mut built: Vec<(Surface, SurfaceLines)> = Vec::new();
     let mut current: Option<SurfaceDraft> = None;
-    // Inside a BODY (skipped, with a warning): its keywords are consumed.
-    let mut in_body = false;
+    // The BODY being read; AVL builds it at the next SURFACE, BODY or the
+    // end of the file (ainput.f), after whatever keywords it holds.
+    let mut body: Option<BodyDraft> = None;
+    let mut bodies: Vec<Body> = Vec::new();
+    let mut body_lines: Vec<usize> = Vec::new();
     // AVL numbers surfaces in order, a YDUPLICATE image counting as one
     // more; a surface without COMPONENT is its own component, that number.
     let mut avl_surface_count = 0usize;
@@ -343,13 +351,15 @@ pub fn parse_avl_within(
         } else {
             String::new()
         };
-        if in_body {
-            match key.as_str() {
-                "BSEC" | "TRAN" | "SCAL" | "YDUP" | "BFIL" => {
-                    reader.data(line, word, "the body data")?;
-                    continue;
+        if let Some(draft) = body.as_mut() {
+            if draft.read(key.as_str(), line, &mut reader, airfoils, &mut warnings)? {
+                continue;
+            }
+            if let Some(done) = body.take() {
+                for b in done.finish(&header, &mut warnings)? {
+                    body_lines.push(done.keyword_line);
+                    bodies.push(b);
                 }
-                _ => in_body = false,
             }
         }
         match key.as_str() {
@@ -369,19 +379,24 @@ pub fn parse_avl_within(
                 }
                 let name = reader.data(line, "BODY", "the body name")?;
                 let data = reader.data(line, "BODY", "Nbody Bspace")?;
-                numbers(data, 2, 2, "2 numbers: Nbody Bspace")?;
-                in_body = true;
-                warnings.push(Warning {
-                    line: line.number,
-                    keyword: "BODY".into(),
-                    message: format!(
-                        "body \"{}\" is not modelled: AVL's slender-body source/doublet line (its \
-                         own forces and its velocities on the surfaces) is left out. On sailtrim's \
-                         three test aircraft AVL's bodies add 3-5 % to CL_alpha, change Cm_alpha by \
-                         1-37 % and move the neutral point forward by 0.02-0.12 of Cref; expect \
-                         differences of that order here",
-                        name.text
-                    ),
+                let v = numbers(data, 2, 2, "2 numbers: Nbody Bspace")?;
+                let nodes = flag(v[0], "Nbody", data)?;
+                if !(-3.0..=3.0).contains(&v[1]) {
+                    return Err(invalid(
+                        data,
+                        format!("Bspace must be within -3 ... 3, got {}", v[1]),
+                    ));
+                }
+                body = Some(BodyDraft {
+                    keyword_line: line.number,
+                    data_line: data.number,
+                    name: name.text.to_string(),
+                    nodes,
+                    spacing: v[1],
+                    scale: (Vec3::repeat(1.0), data.number),
+                    translate: Vec3::zeros(),
+                    ydup: None,
+                    shape: None,
                 });
             }
             "COMP" | "INDE" => {
@@ -468,6 +483,7 @@ pub fn parse_avl_within(
                 let file = file_name(data)?;
                 let text = airfoils(&file).ok_or_else(|| AvlError::MissingAirfoil {
                     line: data.number,
+                    keyword: "AFILE".into(),
                     file: file.clone(),
                 })?;
                 let airfoil_error = |source| AvlError::Airfoil {
@@ -611,6 +627,12 @@ pub fn parse_avl_within(
     if let Some(draft) = current.take() {
         built.push(draft.finish(&header, &mut warnings)?);
     }
+    if let Some(done) = body.take() {
+        for b in done.finish(&header, &mut warnings)? {
+            body_lines.push(done.keyword_line);
+            bodies.push(b);
+        }
+    }
     if built.is_empty() {
         return Err(AvlError::UnexpectedEnd {
             what: "a SURFACE (the file defines no lifting surface)".to_string(),
@@ -620,6 +642,7 @@ pub fn parse_avl_within(
     let (surfaces, lines): (Vec<Surface>, Vec<SurfaceLines>) = built.into_iter().unzip();
     let geometry = Geometry {
         surfaces,
+        bodies,
         reference: Reference {
             area_m2: r[0],
             chord_m: r[1],
@@ -630,7 +653,7 @@ pub fn parse_avl_within(
     };
     geometry
         .validate(limits)
-        .map_err(|e| locate(e, &geometry, limits, &header, &lines))?;
+        .map_err(|e| locate(e, &geometry, limits, &header, &lines, &body_lines))?;
 
     warnings.sort_by_key(|w| w.line);
     Ok(AvlFile {
@@ -929,6 +952,237 @@ fn control(line: Line<'_>) -> Result<SectionControl, AvlError> {
 
 // ---------------------------------------------------------------------------
 // Surfaces
+
+/// The most nodes AVL lays on a body (amake.f `MAKEBODY`, `KLMAX`).
+const MAX_BODY_NODES: i64 = 101;
+
+/// A `BODY` block as read so far (ainput.f): AVL builds the body
+/// (`MAKEBODY`, then `BDUPL` for YDUPLICATE) when the block ends, so the
+/// order of its keywords does not matter.
+struct BodyDraft {
+    keyword_line: usize,
+    data_line: usize,
+    name: String,
+    nodes: i64,
+    spacing: f64,
+    /// `Xscale Yscale Zscale` and the line they came from.
+    scale: (Vec3, usize),
+    translate: Vec3,
+    ydup: Option<(f64, usize)>,
+    /// The BFILE's thread line and diameter, and the BFILE's data line.
+    shape: Option<(ContourLine, usize)>,
+}
+
+impl BodyDraft {
+    /// Reads `key` if it belongs to a body; `false` ends the block.
+    fn read(
+        &mut self,
+        key: &str,
+        line: Line<'_>,
+        reader: &mut Reader<'_>,
+        airfoils: &dyn Fn(&str) -> Option<String>,
+        warnings: &mut Vec<Warning>,
+    ) -> Result<bool, AvlError> {
+        match key {
+            "TRAN" => {
+                let data = reader.data(line, "TRANSLATE", "dX dY dZ")?;
+                let v = numbers(data, 3, 3, "3 numbers: dX dY dZ")?;
+                self.translate = Vec3::new(v[0], v[1], v[2]);
+            }
+            "SCAL" => {
+                let data = reader.data(line, "SCALE", "Xscale Yscale Zscale")?;
+                let v = numbers(data, 3, 3, "3 numbers: Xscale Yscale Zscale")?;
+                self.scale = (Vec3::new(v[0], v[1], v[2]), data.number);
+            }
+            "YDUP" => {
+                let data = reader.data(line, "YDUPLICATE", "Ydupl")?;
+                let v = numbers(data, 1, 1, "1 number: Ydupl")?;
+                self.ydup = Some((v[0], data.number));
+            }
+            "BSEC" => {
+                reader.data(line, "BSEC", "x y z ry [rz]")?;
+                warnings.push(Warning {
+                    line: line.number,
+                    keyword: "BSEC".into(),
+                    message: "BSEC is read and not used, as in AVL 3.52, whose MAKEBODY takes the \
+                              body's shape from its BFILE alone"
+                        .into(),
+                });
+            }
+            "BFIL" => {
+                // ainput.f 3.52: an `xfmin xfmax` on the keyword line is read
+                // and not used for a body.
+                let data = reader.data(line, "BFILE", "a body file name")?;
+                let file = file_name(data)?;
+                let text = airfoils(&file).ok_or_else(|| AvlError::MissingAirfoil {
+                    line: data.number,
+                    keyword: "BFILE".into(),
+                    file: file.clone(),
+                })?;
+                let error = |source| AvlError::Airfoil {
+                    line: data.number,
+                    keyword: "BFILE".into(),
+                    file: file.clone(),
+                    source,
+                };
+                let contour = Airfoil::parse(&text).map_err(error)?;
+                if contour.format == AirfoilFormat::Lednicer {
+                    return Err(invalid(
+                        data,
+                        format!(
+                            "BFILE \"{file}\" is in Lednicer's format (point counts, then each side \
+                             from the nose), which AVL 3.52 misreads as a contour; give the side view \
+                             as one contour from tail over the top to the nose and back underneath"
+                        ),
+                    ));
+                }
+                self.shape = Some((contour.body_line().map_err(error)?, data.number));
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    /// The body's line of nodes as AVL 3.52's `MAKEBODY` lays it, and its
+    /// images: a YDUPLICATE copy, or under `iYsym = 1` the mirror image
+    /// (a body on the plane as two halves, `SRDSET`'s `SDFAC`).
+    fn finish(&self, header: &Header, warnings: &mut Vec<Warning>) -> Result<Vec<Body>, AvlError> {
+        let at = |line| Line {
+            number: line,
+            text: "",
+        };
+        let Some((shape, _)) = &self.shape else {
+            return Err(invalid(
+                at(self.keyword_line),
+                format!(
+                    "BODY \"{}\" has no BFILE: AVL 3.52 gives such a body no defined shape (its \
+                     MAKEBODY reads arrays that were never set); give the body's side view in a BFILE",
+                    self.name
+                ),
+            ));
+        };
+        if self.nodes < 2 {
+            warnings.push(Warning {
+                line: self.data_line,
+                keyword: "BODY".into(),
+                message: format!(
+                    "body \"{}\" has Nbody = {}: AVL lays no segment on it, so it changes nothing",
+                    self.name, self.nodes
+                ),
+            });
+            return Ok(Vec::new());
+        }
+        let count = if self.nodes > MAX_BODY_NODES {
+            warnings.push(Warning {
+                line: self.data_line,
+                keyword: "BODY".into(),
+                message: format!(
+                    "body \"{}\": Nbody = {} is more than AVL's {MAX_BODY_NODES} nodes; \
+                     {MAX_BODY_NODES} are used, as AVL does",
+                    self.name, self.nodes
+                ),
+            });
+            MAX_BODY_NODES as usize
+        } else {
+            self.nodes as usize
+        };
+        let (scale, scale_line) = self.scale;
+        if scale.y * scale.z < 0.0 {
+            return Err(invalid(
+                at(scale_line),
+                format!(
+                    "body \"{}\": Yscale and Zscale of opposite signs give no radius \
+                     (AVL takes sqrt(Yscale*Zscale))",
+                    self.name
+                ),
+            ));
+        }
+        let spacing = Spacing::Avl(self.spacing);
+        let (x, thread, diameter) = (&shape.x, &shape.camber, &shape.thickness);
+        let (x0, x1) = (x[0], x[x.len() - 1]);
+        let radius_scale = (scale.y * scale.z).sqrt();
+        let mut nodes_m = Vec::with_capacity(count);
+        let mut radii_m = Vec::with_capacity(count);
+        for k in 0..count {
+            let t = match k {
+                0 => 0.0,
+                k if k + 1 == count => 1.0,
+                k => spacing.edge(k, count - 1),
+            };
+            let xb = x0 + (x1 - x0) * t;
+            let z = akima(x, thread, xb).0;
+            let d = akima(x, diameter, xb).0;
+            nodes_m.push(Vec3::new(
+                self.translate.x + scale.x * xb,
+                self.translate.y,
+                self.translate.z + scale.z * z,
+            ));
+            // Only r² enters AVL's body, so the sign of an interpolated
+            // diameter (a dip below 0 at the nose) does not matter.
+            radii_m.push((radius_scale * 0.5 * d).abs());
+        }
+        let body = Body {
+            name: self.name.clone(),
+            nodes_m,
+            radii_m,
+            strength: 1.0,
+        };
+        let y = self.translate.y;
+        let mut out = Vec::new();
+        if header.mirror_about_y0 {
+            if let Some((_, line)) = self.ydup {
+                return Err(invalid(
+                    at(line),
+                    "YDUPLICATE of a body with iYsym = 1 is not supported (AVL refuses \
+                     YDUPLICATE 0.0 there as redundant)"
+                        .into(),
+                ));
+            }
+            // aic.f SRDSET: a body whose nose is within 0.1 % of its length
+            // of the plane (or on its far side) carries half strength, its
+            // image the other half; the forces are then doubled.
+            let length = (body.nodes_m[count - 1].x - body.nodes_m[0].x).abs();
+            if y == 0.0 {
+                out.push(body);
+            } else {
+                let strength = if y <= 0.001 * length { 0.5 } else { 1.0 };
+                let body = Body { strength, ..body };
+                out.push(body.mirrored(0.0));
+                out.insert(0, body);
+            }
+        } else if let Some((y0, line)) = self.ydup {
+            if y0 == 0.0 && y == 0.0 {
+                return Err(invalid(
+                    at(line),
+                    "YDUPLICATE 0.0 of a body on y = 0 would put a second body on the first \
+                     (AVL 3.52: \"Cannot duplicate body on symmetry plane\")"
+                        .into(),
+                ));
+            }
+            let image = body.mirrored(y0);
+            out.push(body);
+            out.push(image);
+        } else {
+            out.push(body);
+        }
+        warnings.push(Warning {
+            line: self.keyword_line,
+            keyword: "BODY".into(),
+            message: format!(
+                "body \"{}\" is modelled as AVL 3.52's slender body: a line of {count} nodes \
+                 carrying sources and cross-flow doublets set by the onset flow alone; their \
+                 velocity enters the surfaces' flow tangency but not their forces (AVL's default, \
+                 LNFLD_WV off), the body's own force comes from its sources, and the Trefftz \
+                 plane does not see it (CDi excludes it; CD includes it). This slender-body model \
+                 is itself an approximation of a fuselage: it neither feels the surfaces nor \
+                 carries their lift. The alpha derivatives are exact, where AVL's CL_alpha leaves \
+                 out the body's -CD term",
+                self.name
+            ),
+        });
+        Ok(out)
+    }
+}
 
 struct Header {
     mirror_about_y0: bool,
@@ -1251,8 +1505,15 @@ fn locate(
     limits: &GeometryLimits,
     header: &Header,
     lines: &[SurfaceLines],
+    body_lines: &[usize],
 ) -> AvlError {
     let at = error.location();
+    if let Some(line) = at.body.and_then(|b| body_lines.get(b)) {
+        return AvlError::Geometry {
+            line: *line,
+            source: error,
+        };
+    }
     let line = if let GeometryError::TooManyPanels { .. } = error {
         // The surface whose panels take the total over the limit.
         let mut total = 0usize;

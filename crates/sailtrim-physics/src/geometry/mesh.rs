@@ -16,7 +16,8 @@
 //! [`SpanwiseLayout`].
 
 use super::{
-    Camber, CdClPolar, Geometry, GeometryError, GeometryLimits, Location, ProfilePolar, Reference,
+    Body, Camber, CdClPolar, Geometry, GeometryError, GeometryLimits, Location, ProfilePolar,
+    Reference,
 };
 use super::{Section, Spacing, SpanwiseLayout, Surface, avl_blend, spanwise_yz};
 use crate::vector::{Vec3, unit_or_zero};
@@ -144,6 +145,8 @@ pub struct Lattice {
     /// `∂n/∂δ` per radian of each control, row-major `[panel * controls.len() + c]`;
     /// zero where a control does not act.
     pub control_normal: Vec<Vec3>,
+    /// AVL slender bodies, mirrored copies included (no panels of their own).
+    pub bodies: Vec<Body>,
     pub reference: Reference,
 }
 
@@ -158,6 +161,7 @@ impl Lattice {
             surfaces: Vec::new(),
             control_normal: Vec::new(),
             controls,
+            bodies: geometry.bodies.clone(),
             reference: geometry.reference,
         };
         for (index, surface) in geometry.surfaces.iter().enumerate() {

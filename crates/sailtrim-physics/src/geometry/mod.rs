@@ -342,11 +342,86 @@ pub struct Reference {
     pub cd_parasite: f64,
 }
 
-/// A set of lifting surfaces with reference quantities.
+/// A set of lifting surfaces (and AVL slender bodies) with reference quantities.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Geometry {
     pub surfaces: Vec<Surface>,
+    /// AVL's slender bodies (`BODY`), each a source/doublet line; mirrored
+    /// copies are bodies of their own. Empty for a sail.
+    pub bodies: Vec<Body>,
     pub reference: Reference,
+}
+
+/// A slender body of revolution as AVL 3.52 models it (its `BODY`): a line
+/// of nodes from nose to tail, each with the local radius, carrying
+/// sources and cross-flow doublets set by the onset flow alone (see
+/// [`crate::vlm`] and docs/physics.md §13).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Body {
+    pub name: String,
+    /// Nodes, nose to tail, geometry axes, m (at least two).
+    pub nodes_m: Vec<Vec3>,
+    /// Radius at each node, m (≥ 0).
+    pub radii_m: Vec<f64>,
+    /// Multiplier on the body's sources and doublets: 1, or ½ for each of the
+    /// two halves AVL's `iYsym = 1` makes of a body on the symmetry plane.
+    pub strength: f64,
+}
+
+impl Body {
+    /// The body mirrored about the plane `y = y0`.
+    pub fn mirrored(&self, y0: f64) -> Body {
+        Body {
+            name: format!("{} (mirror)", self.name),
+            nodes_m: self
+                .nodes_m
+                .iter()
+                .map(|p| Vec3::new(p.x, 2.0 * y0 - p.y, p.z))
+                .collect(),
+            radii_m: self.radii_m.clone(),
+            strength: self.strength,
+        }
+    }
+
+    fn validate(&self, index: usize) -> Result<(), GeometryError> {
+        let at = |field| {
+            move || Location {
+                body: Some(index),
+                field,
+                ..Location::default()
+            }
+        };
+        if self.nodes_m.len() < 2 || self.radii_m.len() != self.nodes_m.len() {
+            return Err(GeometryError::TooFew {
+                at: at("nodes_m")(),
+                value: self.nodes_m.len().min(self.radii_m.len()),
+                min: 2,
+            });
+        }
+        for p in &self.nodes_m {
+            vec_finite(*p, at("nodes_m"))?;
+        }
+        for &r in &self.radii_m {
+            if !(r.is_finite() && r >= 0.0) {
+                return Err(GeometryError::OutOfRange {
+                    at: at("radii_m")(),
+                    value: r,
+                    min: 0.0,
+                    max: f64::INFINITY,
+                });
+            }
+        }
+        let s = finite(self.strength, at("strength"))?;
+        if !(0.0..=1.0).contains(&s) {
+            return Err(GeometryError::OutOfRange {
+                at: at("strength")(),
+                value: s,
+                min: 0.0,
+                max: 1.0,
+            });
+        }
+        Ok(())
+    }
 }
 
 /// Limits that keep a lattice affordable.
@@ -367,6 +442,8 @@ impl Default for GeometryLimits {
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct Location {
     pub surface: Option<usize>,
+    /// An AVL body ([`Geometry::bodies`]).
+    pub body: Option<usize>,
     pub section: Option<usize>,
     pub control: Option<usize>,
     /// Field name as the domain type spells it (`chord_m`, `spanwise_panels`, …).
@@ -377,6 +454,9 @@ impl std::fmt::Display for Location {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         if let Some(s) = self.surface {
             write!(f, "surfaces[{s}].")?;
+        }
+        if let Some(b) = self.body {
+            write!(f, "bodies[{b}].")?;
         }
         if let Some(s) = self.section {
             write!(f, "sections[{s}].")?;
@@ -552,6 +632,9 @@ impl Geometry {
         for (i, surface) in self.surfaces.iter().enumerate() {
             surface.validate(i)?;
         }
+        for (i, body) in self.bodies.iter().enumerate() {
+            body.validate(i)?;
+        }
         self.check_reference_scale()?;
         let count = self.panel_count();
         if count > limits.max_panels {
@@ -723,6 +806,7 @@ impl Surface {
                         section: Some(k),
                         field: "leading_edge_m",
                         control: None,
+                        body: None,
                     },
                     section: k,
                 });
@@ -741,6 +825,7 @@ impl Section {
                 section: Some(section),
                 field,
                 control: None,
+                body: None,
             }
         };
         vec_finite(self.leading_edge_m, at("leading_edge_m"))?;
@@ -771,6 +856,7 @@ impl Section {
                     section: Some(section),
                     control: Some(c),
                     field,
+                    body: None,
                 }
             };
             if control.name.trim().is_empty() {

@@ -193,6 +193,7 @@ impl ParametricSail {
             });
         }
         Ok(Geometry {
+            bodies: Vec::new(),
             surfaces,
             reference: Reference {
                 area_m2: w.area_m2(),

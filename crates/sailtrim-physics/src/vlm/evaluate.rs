@@ -534,8 +534,10 @@ impl VlmSystem {
             });
         }
         let induced_drag = trefftz_drag_per_q * Q;
-        let applied = force;
-        let total = force
+        let (body_force, body_moment) = self.bodies.loads(&inputs.coef[..BASE_UNITS]);
+        moment += body_moment;
+        let applied = force + body_force;
+        let total = applied
             + inputs.freestream * (induced_drag - near_field_drag)
             + inputs.freestream * self.parasite_drag();
         let loads = self.sensitivity(
@@ -730,8 +732,14 @@ impl VlmSystem {
         let d_induced = (self.trefftz_drag_per_q(&d.strip_gamma, &field.strip_gamma)
             + self.trefftz_drag_per_q(&field.strip_gamma, &d.strip_gamma))
             * Q;
-        let applied = force + profile;
-        let d_applied = dforce;
+        // The bodies' force: no part in the near-field or Trefftz drag.
+        let base = &inputs.coef[..BASE_UNITS];
+        let (body_force, _) = self.bodies.loads(base);
+        let (d_body_force, d_body_moment) =
+            self.bodies.loads_derivative(base, &dcoef[..BASE_UNITS]);
+        dmoment += d_body_moment;
+        let applied = force + profile + body_force;
+        let d_applied = dforce + d_body_force;
         // total = applied + V̂ (D_T − D_nf)
         let parasite = self.parasite_drag();
         let total = applied

@@ -17,6 +17,7 @@
 //!   the hinge axis (see [`crate::geometry`]).
 
 mod bilinear;
+mod body;
 mod evaluate;
 pub mod kernel;
 mod rows;

@@ -26,6 +26,8 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::linalg::matmul::matmul;
 use faer::linalg::triangular_solve::solve_unit_lower_triangular_in_place;
+
+use super::body::BodyLines;
 use faer::perm::PermRef;
 use faer::reborrow::{Reborrow, ReborrowMut};
 use faer::{Accum, Mat, MatRef, Par};
@@ -61,6 +63,8 @@ pub struct VlmSystem {
     /// The loads' panel sums as bilinear forms, formed at the first
     /// evaluation without derivatives (`bilinear.rs`).
     pub(crate) bilinear: std::sync::OnceLock<super::bilinear::Bilinear>,
+    /// The lattice's AVL bodies with their unit strengths (`body.rs`).
+    pub(crate) bodies: BodyLines,
 }
 
 /// Timings of the phases of [`VlmSystem::new`], for benches and logs.
@@ -174,7 +178,8 @@ impl VlmSystem {
 
         let clock = Instant::now();
         let rotation_center = lattice.reference.point_m;
-        let mut rhs = unit_right_hand_sides(&lattice, rotation_center);
+        let bodies = BodyLines::new(&lattice.bodies, rotation_center, inv_beta);
+        let mut rhs = unit_right_hand_sides(&lattice, rotation_center, &bodies);
         lu.solve_transposed(&mut rhs);
         spare_matrix::give_back(lu.factors);
         let n = lattice.panel_count();
@@ -210,6 +215,7 @@ impl VlmSystem {
                 trefftz,
                 trailing_leg_forces: false,
                 bilinear: std::sync::OnceLock::new(),
+                bodies,
             },
             times,
         ))
@@ -517,10 +523,22 @@ pub(crate) fn unit_velocity(k: usize, r: Vec3, center: Vec3) -> Vec3 {
     }
 }
 
-fn unit_right_hand_sides(lattice: &Lattice, center: Vec3) -> Mat<f64> {
+/// The unit solutions' right-hand sides: minus the normal onset velocity at
+/// each control point, the bodies' velocity included (AVL's `GUCALC` adds it
+/// on NOALBE surfaces too).
+fn unit_right_hand_sides(lattice: &Lattice, center: Vec3, bodies: &BodyLines) -> Mat<f64> {
     let n = lattice.panel_count();
     let nc = lattice.controls.len();
     let units = BASE_UNITS * (1 + nc);
+    let body_velocity: Vec<[Vec3; BASE_UNITS]> = if bodies.is_empty() {
+        Vec::new()
+    } else {
+        lattice
+            .panels
+            .iter()
+            .map(|p| bodies.velocity_per_unit(p.control_point))
+            .collect()
+    };
     Mat::from_fn(n, units, |i, col| {
         let panel = &lattice.panels[i];
         let block = col / BASE_UNITS;
@@ -530,13 +548,15 @@ fn unit_right_hand_sides(lattice: &Lattice, center: Vec3) -> Mat<f64> {
         } else {
             lattice.control_normal(i, block - 1)
         };
-        // AVL's NOALBE: such a surface's tangency ignores the freestream.
-        if (k < 3 && !lattice.strips[panel.strip].sees_freestream)
-            || kutta_free(lattice, i).is_some()
-        {
+        if kutta_free(lattice, i).is_some() {
             return 0.0;
         }
-        -unit_velocity(k, panel.control_point, center).dot(&normal)
+        let body = body_velocity.get(i).map_or(0.0, |w| -w[k].dot(&normal));
+        // AVL's NOALBE: such a surface's tangency ignores the freestream.
+        if k < 3 && !lattice.strips[panel.strip].sees_freestream {
+            return body;
+        }
+        body - unit_velocity(k, panel.control_point, center).dot(&normal)
     })
 }
 

@@ -9,10 +9,11 @@
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
+use sailtrim_physics::Vec3;
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::geometry::avl::{AvlFile, parse_avl_with};
 use sailtrim_physics::geometry::mesh::Lattice;
-use sailtrim_physics::vlm::{AeroResult, Condition, VlmSystem};
+use sailtrim_physics::vlm::{AeroResult, Condition, Sensitivity, VlmSystem};
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/avl/issue12")
@@ -66,6 +67,15 @@ fn rows(file: &AvlFile, run: &serde_json::Value, lateral: bool) -> Vec<Row> {
     let mut out: Vec<Row> = vec![
         ("CL".into(), c.cl, num(run, "CL"), 1e-2),
         ("CDi (CDff)".into(), c.cdi, num(run, "CDff"), 1e-4),
+        // AVL's CDtot is the near field's: sailtrim's CD with its Trefftz
+        // induced drag swapped for its near-field one (the body's drag, in
+        // both, checks the body's force along the flow).
+        (
+            "CD (near field)".into(),
+            c.cd - c.cdi + c.cdi_near_field,
+            num(run, "CD"),
+            1e-4,
+        ),
         ("CDv (profile)".into(), c.cd_profile, num(run, "CDv"), 1e-4),
         ("Cm".into(), c.pitch, num(run, "Cm"), 1e-2),
         (
@@ -120,7 +130,7 @@ fn compare_except(name: &str, tol: f64, except: &[(&str, f64, f64)]) -> f64 {
     let case = &refs["cases"][name];
     let file = parse_case(name);
     let iysym = file.warnings.iter().any(|w| w.keyword == "iYsym");
-    let avl = case.get("without_body").unwrap_or(case);
+    let avl = case;
     let mut worst = 0.0f64;
     let mut failures = Vec::new();
     for run in avl["runs"].as_array().expect("runs") {
@@ -290,25 +300,27 @@ fn cdcl_control_derivatives_are_the_derivatives_of_avls_own_forces() {
 }
 
 #[test]
-fn a_glider_with_airfoil_files_controls_and_a_body_matches_avl_without_its_body() {
+fn a_glider_with_airfoil_files_controls_and_a_body_matches_avl() {
     compare("a1_glider.avl", 1e-4);
     let f = parse_case("a1_glider.avl");
     let body: Vec<_> = f.warnings.iter().filter(|w| w.keyword == "BODY").collect();
     assert_eq!(body.len(), 1, "{:?}", f.warnings);
     assert!(
-        body[0].message.contains("not modelled"),
+        body[0]
+            .message
+            .contains("modelled as AVL 3.52's slender body"),
         "{}",
         body[0].message
     );
 }
 
 #[test]
-fn a_flying_wing_with_winglets_matches_avl_without_its_body() {
+fn a_flying_wing_with_winglets_and_a_pod_matches_avl() {
     compare("a2_flying_wing.avl", 1e-4);
 }
 
 #[test]
-fn a_canard_on_a_symmetry_plane_matches_avl_without_its_body() {
+fn a_canard_with_a_body_on_a_symmetry_plane_matches_avl() {
     compare("a3_canard.avl", 1e-4);
 }
 
@@ -390,4 +402,177 @@ fn the_loads_from_the_bilinear_forms_equal_the_panel_sums_on_every_file() {
         "largest relative difference {worst:.1e} over {} files",
         files.len()
     );
+}
+
+/// The three aircraft with their bodies at sideslip and rates against AVL
+/// 3.52 (`body_derivatives.json`, from `body_derivatives.py`): forces, and
+/// every derivative in α, β, p, q, r. The α and β derivatives are compared
+/// with central differences of AVL's forces, because AVL's reported ones
+/// leave out the profile drag's side force (CY_β) and at non-zero rates
+/// turn the body rates with α the wrong way (optvl 2.5.0; see the file's
+/// notes); its p, q, r derivatives are compared as AVL reports them.
+#[test]
+fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
+    let text = std::fs::read_to_string(dir().join("body_derivatives.json")).expect("json");
+    let refs: serde_json::Value = serde_json::from_str(&text).expect("parses");
+    let mut failures = Vec::new();
+    let mut worst = 0.0f64;
+    for (name, case) in refs["cases"].as_object().expect("cases") {
+        let file = parse_case(name);
+        assert!(!file.geometry.bodies.is_empty(), "{name} has a body");
+        let lateral = !file.warnings.iter().any(|w| w.keyword == "iYsym");
+        let lattice = Lattice::new(&file.geometry, &GeometryLimits::default()).expect("lattice");
+        let controls = lattice.controls.len();
+        let system = VlmSystem::new(lattice, file.mach).expect("system");
+        let runs = case["runs"].as_array().expect("runs");
+        let bare = case["without_body"]["runs"]
+            .as_array()
+            .expect("without_body");
+        for (run, without) in runs.iter().zip(bare) {
+            let alpha = num(run, "alpha_deg").to_radians();
+            let condition = Condition {
+                alpha_rad: alpha,
+                beta_rad: num(run, "beta_deg").to_radians(),
+                roll_rate: num(run, "pb_2V"),
+                pitch_rate: num(run, "qc_2V"),
+                yaw_rate: num(run, "rb_2V"),
+                controls_rad: vec![0.0; controls],
+            };
+            let r = system
+                .evaluate_with_derivatives(&condition)
+                .expect("evaluate");
+            let c = r.coefficients();
+            let d = r.derivatives.as_ref().expect("derivatives");
+            let (sa, ca) = alpha.sin_cos();
+            let (sb, cb) = condition.beta_rad.sin_cos();
+            // AVL's conventions: its forces are the near field's (sailtrim's
+            // total has the Trefftz drag along the freestream instead), CD
+            // is along the stability x axis with CDp added whole (sailtrim's
+            // is along the freestream), CY is the y force, Cl', Cn' are
+            // stability axes. `dv`, `dx`, `dz`: the turn of the freestream,
+            // the stability x axis and the lift direction.
+            let reference = &file.geometry.reference;
+            let cdp = reference.cd_parasite;
+            let v_hat = Vec3::new(ca * cb, -sb, sa * cb);
+            let x_s = Vec3::new(ca, 0.0, sa);
+            let z_l = Vec3::new(-sa, 0.0, ca);
+            let near = |s: &Sensitivity| {
+                s.force_per_q_m2 / reference.area_m2
+                    - v_hat * (s.coefficients.cdi - s.coefficients.cdi_near_field)
+            };
+            let f0 = near(&r.loads);
+            let avl = |s: &Sensitivity, turn: Option<(Vec3, Vec3, Vec3)>| {
+                let c = &s.coefficients;
+                let f = near(s);
+                let (stab_roll, stab_yaw) = (c.roll * ca + c.yaw * sa, c.yaw * ca - c.roll * sa);
+                match turn {
+                    None => [
+                        ("CL", f.dot(&z_l)),
+                        ("CD", f.dot(&x_s) + cdp * (1.0 - v_hat.dot(&x_s))),
+                        ("CY", f.y),
+                        ("Cl'", stab_roll),
+                        ("Cm", c.pitch),
+                        ("Cn'", stab_yaw),
+                    ],
+                    Some((dv, dx, dz)) => {
+                        let c0 = &r.loads.coefficients;
+                        let df = f - dv * (c0.cdi - c0.cdi_near_field);
+                        // The stability axes turn with α (dx ≠ 0 only then).
+                        let turn_roll = dx.norm() * (c0.yaw * ca - c0.roll * sa);
+                        let turn_yaw = -dx.norm() * (c0.roll * ca + c0.yaw * sa);
+                        [
+                            ("CL", df.dot(&z_l) + f0.dot(&dz)),
+                            (
+                                "CD",
+                                df.dot(&x_s) + f0.dot(&dx) - cdp * (dv.dot(&x_s) + v_hat.dot(&dx)),
+                            ),
+                            ("CY", df.y),
+                            ("Cl'", stab_roll + turn_roll),
+                            ("Cm", c.pitch),
+                            ("Cn'", stab_yaw + turn_yaw),
+                        ]
+                    }
+                }
+            };
+            let mut rows: Vec<(String, f64, f64, f64)> = Vec::new();
+            let forces = &run["forces"];
+            let now = avl(&r.loads, None);
+            let c = r.coefficients();
+            for (q, ours) in now
+                .into_iter()
+                .chain([("CDff", c.cdi), ("Cl", c.roll), ("Cn", c.yaw)])
+            {
+                if matches!(q, "Cl'" | "Cn'") || (!lateral && matches!(q, "CY" | "Cl" | "Cn")) {
+                    continue;
+                }
+                rows.push((q.into(), ours, num(forces, q), 1e-2));
+            }
+            let none = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+            for (v, s, turn) in [
+                (
+                    "alpha",
+                    &d.alpha,
+                    (Vec3::new(-sa * cb, 0.0, ca * cb), z_l, -x_s),
+                ),
+                (
+                    "beta",
+                    &d.beta,
+                    (
+                        Vec3::new(-ca * sb, -cb, -sa * sb),
+                        Vec3::zeros(),
+                        Vec3::zeros(),
+                    ),
+                ),
+                ("p'", &d.roll_rate, none),
+                ("q'", &d.pitch_rate, none),
+                ("r'", &d.yaw_rate, none),
+            ] {
+                let ours = avl(s, Some(turn));
+                let source = if matches!(v, "alpha" | "beta") {
+                    "central_differences"
+                } else {
+                    "stability_derivatives"
+                };
+                for (q, value) in ours {
+                    let key = format!("d{q}/d{v}");
+                    let Some(avl) = run[source].get(&key).and_then(serde_json::Value::as_f64)
+                    else {
+                        continue;
+                    };
+                    if !lateral && matches!(v, "beta" | "p'" | "r'") {
+                        continue;
+                    }
+                    if !lateral && matches!(q, "CY" | "Cl'" | "Cn'") {
+                        continue;
+                    }
+                    let effect = avl - without[source][&key].as_f64().unwrap_or(avl);
+                    if matches!(key.as_str(), "dCn'/dbeta" | "dCm/dq'" | "dCn'/dr'")
+                        && name == "a1_glider.avl"
+                    {
+                        // The body matters here: without it the test fails.
+                        assert!(effect.abs() > 1e-2 * avl.abs().max(1e-2), "{key}");
+                    }
+                    rows.push((key, value, avl, 1e-2));
+                }
+            }
+            for (q, ours, theirs, scale) in rows {
+                let rel = (ours - theirs).abs() / theirs.abs().max(scale);
+                worst = worst.max(rel);
+                let line = format!(
+                    "{name} alpha {} beta {} p {} q {} r {}: {q:<12} sailtrim {ours:>13.8} AVL {theirs:>13.8} rel {rel:.1e}",
+                    num(run, "alpha_deg"),
+                    num(run, "beta_deg"),
+                    num(run, "pb_2V"),
+                    num(run, "qc_2V"),
+                    num(run, "rb_2V"),
+                );
+                println!("{line}");
+                if rel > 1e-4 {
+                    failures.push(line);
+                }
+            }
+        }
+    }
+    println!("worst relative difference {worst:.1e}");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
