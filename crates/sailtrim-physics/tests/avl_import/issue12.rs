@@ -406,7 +406,8 @@ fn the_loads_from_the_bilinear_forms_equal_the_panel_sums_on_every_file() {
 
 /// The three aircraft with their bodies at sideslip and rates against AVL
 /// 3.52 (`body_derivatives.json`, from `body_derivatives.py`): forces, and
-/// every derivative in α, β, p, q, r. The α and β derivatives are compared
+/// every derivative in α, β, p, q, r, and the glider again at Mach 0.4. The
+/// α and β derivatives are compared
 /// with central differences of AVL's forces, because AVL's reported ones
 /// leave out the profile drag's side force (CY_β) and at non-zero rates
 /// turn the body rates with α the wrong way (optvl 2.5.0; see the file's
@@ -417,13 +418,18 @@ fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
     let refs: serde_json::Value = serde_json::from_str(&text).expect("parses");
     let mut failures = Vec::new();
     let mut worst = 0.0f64;
-    for (name, case) in refs["cases"].as_object().expect("cases") {
+    let cases = refs["cases"].as_object().expect("cases").iter();
+    let at_mach = refs["mach_cases"].as_object().expect("mach_cases").iter();
+    for (name, case) in cases.chain(at_mach) {
         let file = parse_case(name);
         assert!(!file.geometry.bodies.is_empty(), "{name} has a body");
         let lateral = !file.warnings.iter().any(|w| w.keyword == "iYsym");
         let lattice = Lattice::new(&file.geometry, &GeometryLimits::default()).expect("lattice");
         let controls = lattice.controls.len();
-        let system = VlmSystem::new(lattice, file.mach).expect("system");
+        // At M > 0 AVL's reported body-force derivatives are not those of
+        // its forces (BDFORC leaves 1/β out of FB_U): differences only.
+        let mach = case.get("mach").and_then(serde_json::Value::as_f64);
+        let system = VlmSystem::new(lattice, mach.unwrap_or(file.mach)).expect("system");
         let runs = case["runs"].as_array().expect("runs");
         let bare = case["without_body"]["runs"]
             .as_array()
@@ -528,7 +534,7 @@ fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
                 ("r'", &d.yaw_rate, none),
             ] {
                 let ours = avl(s, Some(turn));
-                let source = if matches!(v, "alpha" | "beta") {
+                let source = if mach.is_some() || matches!(v, "alpha" | "beta") {
                     "central_differences"
                 } else {
                     "stability_derivatives"
@@ -559,7 +565,8 @@ fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
                 let rel = (ours - theirs).abs() / theirs.abs().max(scale);
                 worst = worst.max(rel);
                 let line = format!(
-                    "{name} alpha {} beta {} p {} q {} r {}: {q:<12} sailtrim {ours:>13.8} AVL {theirs:>13.8} rel {rel:.1e}",
+                    "{name} M {} alpha {} beta {} p {} q {} r {}: {q:<12} sailtrim {ours:>13.8} AVL {theirs:>13.8} rel {rel:.1e}",
+                    num(run, "mach"),
                     num(run, "alpha_deg"),
                     num(run, "beta_deg"),
                     num(run, "pb_2V"),

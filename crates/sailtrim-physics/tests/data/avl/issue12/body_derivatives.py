@@ -43,6 +43,8 @@ H = 1e-4  # central-difference step: rad for alpha/beta, unit normalized rate fo
 FULL = [(0.0, 0.0, 0.0, 0.0, 0.0), (4.0, 0.0, 0.0, 0.0, 0.0), (4.0, 3.0, 0.02, 0.01, -0.015)]
 SYMMETRIC = [(0.0, 0.0, 0.0, 0.0, 0.0), (4.0, 0.0, 0.0, 0.0, 0.0), (4.0, 0.0, 0.0, 0.01, 0.0)]
 CASES = {"a1_glider.avl": FULL, "a2_flying_wing.avl": FULL, "a3_canard.avl": SYMMETRIC}
+# The glider again at a Mach number (Prandtl-Glauert in the body's strengths and kernel).
+MACH_CASES = {"a1_glider.avl": 0.4}
 VARS = ["alpha", "beta", "roll rate", "pitch rate", "yaw rate"]  # optvl set_variable names
 DERIV_VARS = ["alpha", "beta", "p'", "q'", "r'"]  # the same, as named in get_stab_derivs keys
 
@@ -76,10 +78,12 @@ def central_differences(s, cond, symmetric):
     return out
 
 
-def record(path, conds, symmetric):
+def record(path, conds, symmetric, mach=None):
     runs = []
     for cond in conds:
         s = optvl.OVLSolver(geo_file=path)
+        if mach is not None:
+            s.set_parameter("Mach", mach)
         forces = run(s, cond)
         wrot = s.get_avl_fort_arr("CASE_R", "WROT")  # AVL geometry axes (x aft, y right, z up)
         ref = s.get_reference_data()
@@ -146,6 +150,9 @@ def main():
                 "central_differences": "of get_total_forces over the stability_derivatives variables, the "
                                        "others held (stability-axis rates fixed); beta, p', r' skipped for iYsym=1",
             },
+            "mach_cases": "the same runs of a1_glider.avl at Mach 0.4 (set_parameter('Mach')); at M > 0 AVL's "
+                          "reported body-force derivatives (BDFORC FB_U) leave the 1/beta out of the onset's x "
+                          "derivative, so compare them with central_differences",
             "notes": [
                 "dCY/dbeta (analytic) omits the sideforce of the profile drag CDv: the central difference "
                 "of CY is lower by CDv (CDp, 0.008 for a1, 0.006 for a2).",
@@ -160,18 +167,25 @@ def main():
         },
         "cases": {},
     }
-    for name, conds in CASES.items():
-        symmetric = conds is SYMMETRIC
-        rec = record(name, conds, symmetric)
+    def with_and_without(name, conds, symmetric, mach=None):
+        rec = record(name, conds, symmetric, mach)
         bare = "_without_body_" + name
         with open(bare, "w") as fh:
             fh.write(strip_bodies(open(name).read()))
         try:
-            rec["without_body"] = record(bare, conds, symmetric)
+            rec["without_body"] = record(bare, conds, symmetric, mach)
         finally:
             os.remove(bare)
-        out["cases"][name] = rec
-        print(name, rec["runs"][-1]["forces"]["CL"], rec["without_body"]["runs"][-1]["forces"]["CL"])
+        print(name, mach, rec["runs"][-1]["forces"]["CL"], rec["without_body"]["runs"][-1]["forces"]["CL"])
+        return rec
+
+    for name, conds in CASES.items():
+        out["cases"][name] = with_and_without(name, conds, conds is SYMMETRIC)
+    out["mach_cases"] = {}
+    for name, mach in MACH_CASES.items():
+        rec = with_and_without(name, FULL, False, mach)
+        rec["mach"] = mach
+        out["mach_cases"][name] = rec
     with open(OUT, "w") as fh:
         json.dump(out, fh, indent=1)
         fh.write("\n")
