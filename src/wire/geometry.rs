@@ -36,7 +36,7 @@ pub struct Geometry {
     /// The text of an AVL 3.x geometry file (AVL 3.52's format; what is approximated comes back in the response's `warnings`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub avl: Option<String>,
-    /// With `avl`: the text of each airfoil file its `AFILE` lines name, keyed by the file name exactly as the AFILE line writes it (quotes removed), e.g. {"naca2412.dat": "NACA 2412\n1.0 0.0013\n…"}.
+    /// With `avl`: the text of each airfoil file its `AFILE` lines name (and each body file its `BFILE` lines name), keyed by the file name exactly as the line writes it (quotes removed), e.g. {"naca2412.dat": "NACA 2412\n1.0 0.0013\n…"}.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub airfoils: BTreeMap<String, String>,
 }

@@ -476,6 +476,30 @@ fn a_body_that_avl_cannot_shape_is_refused_at_its_line() {
     let e =
         parse_with_body(&with_body(0, "15 1.0\nYDUPLICATE\n0.0\nBFILE\npod.dat\n")).unwrap_err();
     assert!(matches!(e, AvlError::Invalid { line: 17, .. }), "{e:?}");
+    let e = parse_with_body(&with_body(
+        0,
+        "15 1.0\nTRANSLATE\n0 0.5 0\nYDUPLICATE\n0.5\nBFILE\npod.dat\n",
+    ))
+    .unwrap_err();
+    assert!(matches!(e, AvlError::Invalid { line: 19, .. }), "{e:?}");
+    // More bodies than AVL's 20 (images counted), at the first one too many.
+    let many: String = (0..11)
+        .map(|k| {
+            format!(
+                "BODY\nPod{k}\n5 1.0\nTRANSLATE\n0 {} 0\nYDUPLICATE\n0\nBFILE\npod.dat\n",
+                k + 1
+            )
+        })
+        .collect();
+    let text = format!(
+        "{}SURFACE\nWing\n4 1 8 1\nSECTION\n0 0 0 1 0\nSECTION\n0 4 0 1 0\n{many}",
+        header(0)
+    );
+    let e = parse_with_body(&text).unwrap_err();
+    assert!(
+        matches!(&e, AvlError::Geometry { source, .. } if source.to_string().contains("more than AVL's 20")),
+        "{e:?}"
+    );
     // A spacing parameter outside AVL's range.
     let e = parse_with_body(&with_body(0, "15 4.5\nBFILE\npod.dat\n")).unwrap_err();
     assert!(matches!(e, AvlError::Invalid { line: 15, .. }), "{e:?}");

@@ -12,10 +12,10 @@ use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::geometry::{Body, Geometry, GeometryLimits};
 use sailtrim_physics::vlm::{Coefficients, Condition, Sensitivity, VlmSystem};
 
-/// A tiny wing 1 km away: the lattice needs a surface, and the body's
-/// velocity there (≈ 1e-11) changes nothing measurable.
+/// A tiny wing 300 m away: the lattice needs a surface, and the body's
+/// velocity there (≈ 1e-9) changes nothing measurable.
 const FAR_WING: &str = "far\n0.0\n0 0 0.0\n1.0 1.0 1.0\n0.0 0.0 0.0\n\
-    SURFACE\nfar\n2 1.0 2 1.0\nSECTION\n1000 0 0 0.01 0\nSECTION\n1000 0.01 0 0.01 0\n";
+    SURFACE\nfar\n2 1.0 2 1.0\nSECTION\n300 0 0 0.01 0\nSECTION\n300 0.01 0 0.01 0\n";
 
 fn geometry(bodies: Vec<Body>) -> Geometry {
     let mut g = parse_avl_with(FAR_WING, &|_| None)
@@ -155,6 +155,9 @@ fn an_off_centre_body_and_its_mirror_image_give_mirrored_loads() {
     assert!(close(d.beta.coefficients.cl, -e.beta.coefficients.cl));
 }
 
+/// A change of one input of a condition by `h`.
+type Step = dyn Fn(&mut Condition, f64);
+
 /// The exact derivatives of a wing–tail–fuselage (bodies in both the
 /// right-hand sides and the loads) equal central differences of its loads,
 /// at sideslip and rates, including the body force's own α, β and rate terms.
@@ -181,7 +184,7 @@ fn derivatives_with_a_body_are_the_differences_of_the_loads() {
         .expect("derivatives");
     let d = exact.derivatives.as_ref().expect("derivatives");
     let h = 1e-5;
-    let at = |f: &dyn Fn(&mut Condition, f64)| {
+    let at = |f: &Step| {
         let (mut plus, mut minus) = (base.clone(), base.clone());
         f(&mut plus, h);
         f(&mut minus, -h);
@@ -203,7 +206,7 @@ fn derivatives_with_a_body_are_the_differences_of_the_loads() {
         let c = &s.coefficients;
         [c.cl, c.cd, c.cy, c.roll, c.pitch, c.yaw]
     };
-    let cases: [(&str, &Sensitivity, &dyn Fn(&mut Condition, f64)); 5] = [
+    let cases: [(&str, &Sensitivity, &Step); 5] = [
         ("alpha", &d.alpha, &|c, h| c.alpha_rad += h),
         ("beta", &d.beta, &|c, h| c.beta_rad += h),
         ("p", &d.roll_rate, &|c, h| c.roll_rate += h),

@@ -120,8 +120,8 @@ use std::sync::Arc;
 use super::airfoil::{Airfoil, AirfoilError, AirfoilFormat, ContourLine};
 use super::camber::{SlopeTable, akima};
 use super::{
-    Body, Camber, CdClPolar, Geometry, GeometryError, GeometryLimits, Reference, Section,
-    SectionControl, SectionOptions, SegmentStrips, Spacing, SpanwiseLayout, Surface,
+    Body, Camber, CdClPolar, Geometry, GeometryError, GeometryLimits, MAX_BODY_NODES, Reference,
+    Section, SectionControl, SectionOptions, SegmentStrips, Spacing, SpanwiseLayout, Surface,
     SurfaceOptions,
 };
 use crate::vector::Vec3;
@@ -222,7 +222,7 @@ pub fn parse_avl(text: &str) -> Result<AvlFile, AvlError> {
 }
 
 /// Parses the text of an AVL geometry file; `airfoils` gives the text of the
-/// airfoil file an `AFILE` names (the name exactly as written in the file,
+/// airfoil file an `AFILE` (or body file a `BFILE`) names (the name exactly as written in the file,
 /// quotes removed), or `None` when there is none. The crate reads no files:
 /// the caller resolves names (AVL resolves them relative to its working
 /// directory; a CLI would use the `.avl` file's folder).
@@ -953,9 +953,6 @@ fn control(line: Line<'_>) -> Result<SectionControl, AvlError> {
 // ---------------------------------------------------------------------------
 // Surfaces
 
-/// The most nodes AVL lays on a body (amake.f `MAKEBODY`, `KLMAX`).
-const MAX_BODY_NODES: i64 = 101;
-
 /// A `BODY` block as read so far (ainput.f): AVL builds the body
 /// (`MAKEBODY`, then `BDUPL` for YDUPLICATE) when the block ends, so the
 /// order of its keywords does not matter.
@@ -1036,6 +1033,16 @@ impl BodyDraft {
                         ),
                     ));
                 }
+                if contour.extra_elements {
+                    warnings.push(Warning {
+                        line: data.number,
+                        keyword: "BFILE".into(),
+                        message: format!(
+                            "\"{file}\" has more than one element; only the first is the body's \
+                             side view"
+                        ),
+                    });
+                }
                 self.shape = Some((contour.body_line().map_err(error)?, data.number));
             }
             _ => return Ok(false),
@@ -1072,7 +1079,7 @@ impl BodyDraft {
             });
             return Ok(Vec::new());
         }
-        let count = if self.nodes > MAX_BODY_NODES {
+        let count = if self.nodes > MAX_BODY_NODES as i64 {
             warnings.push(Warning {
                 line: self.data_line,
                 keyword: "BODY".into(),
@@ -1082,7 +1089,7 @@ impl BodyDraft {
                     self.name, self.nodes
                 ),
             });
-            MAX_BODY_NODES as usize
+            MAX_BODY_NODES
         } else {
             self.nodes as usize
         };
@@ -1096,6 +1103,16 @@ impl BodyDraft {
                     self.name
                 ),
             ));
+        }
+        if scale.y * scale.z == 0.0 {
+            warnings.push(Warning {
+                line: scale_line,
+                keyword: "BODY".into(),
+                message: format!(
+                    "body \"{}\": Yscale or Zscale is 0, so its radius is 0 and it changes nothing",
+                    self.name
+                ),
+            });
         }
         let spacing = Spacing::Avl(self.spacing);
         let (x, thread, diameter) = (&shape.x, &shape.camber, &shape.thickness);
@@ -1139,16 +1156,29 @@ impl BodyDraft {
                 ));
             }
             // aic.f SRDSET: a body whose nose is within 0.1 % of its length
-            // of the plane (or on its far side) carries half strength, its
-            // image the other half; the forces are then doubled.
+            // of the plane, or on its far side, carries half strength and
+            // its image the other half (AVL then doubles the half's force;
+            // here body and image each carry theirs).
             let length = (body.nodes_m[count - 1].x - body.nodes_m[0].x).abs();
             if y == 0.0 {
                 out.push(body);
             } else {
                 let strength = if y <= 0.001 * length { 0.5 } else { 1.0 };
+                if y < 0.0 && y < -0.001 * length {
+                    warnings.push(Warning {
+                        line: self.keyword_line,
+                        keyword: "BODY".into(),
+                        message: format!(
+                            "body \"{}\" lies on the y < 0 side with iYsym = 1: AVL 3.52 gives it \
+                             and its image half strength each (its SDFAC rule for bodies on the \
+                             plane), as sailtrim does here; put it at y > 0 for two whole bodies",
+                            self.name
+                        ),
+                    });
+                }
                 let body = Body { strength, ..body };
-                out.push(body.mirrored(0.0));
-                out.insert(0, body);
+                let image = body.mirrored(0.0);
+                out.extend([body, image]);
             }
         } else if let Some((y0, line)) = self.ydup {
             if y0 == 0.0 && y == 0.0 {
@@ -1159,9 +1189,16 @@ impl BodyDraft {
                         .into(),
                 ));
             }
+            if y0 == y && y != 0.0 {
+                return Err(invalid(
+                    at(line),
+                    format!(
+                        "YDUPLICATE {y0} of a body at y = {y} lays the image on the body itself"
+                    ),
+                ));
+            }
             let image = body.mirrored(y0);
-            out.push(body);
-            out.push(image);
+            out.extend([body, image]);
         } else {
             out.push(body);
         }
@@ -1175,8 +1212,10 @@ impl BodyDraft {
                  LNFLD_WV off), the body's own force comes from its sources, and the Trefftz \
                  plane does not see it (CDi excludes it; CD includes it). This slender-body model \
                  is itself an approximation of a fuselage: it neither feels the surfaces nor \
-                 carries their lift. The alpha derivatives are exact, where AVL's CL_alpha leaves \
-                 out the body's -CD term",
+                 carries their lift, and has no viscous drag (AVL's CDp is the place for that). \
+                 sailtrim's derivatives are exact, where AVL's reported CL_alpha leaves out the \
+                 body force's turn with alpha and, at Mach > 0, its body-force derivatives leave \
+                 out 1/beta in x",
                 self.name
             ),
         });

@@ -143,8 +143,9 @@ pub struct SurfaceOptions {
     /// a zero net circulation of the strip (asetup.f `SETUP`), so the strip
     /// carries no lift of its own but can carry a moment.
     pub sheds_wake: bool,
-    /// `false`: the freestream (α, β) does not enter this surface's flow
-    /// tangency, the body rates still do (AVL's `NOALBE`).
+    /// `false`: neither the freestream (α, β) nor the body rates enter this
+    /// surface's flow tangency, only the velocity induced by the other
+    /// surfaces and the bodies (AVL's `NOALBE`, asetup.f `GUCALC`).
     pub sees_freestream: bool,
     /// `false`: the surface's forces, moments and Trefftz-plane drag are
     /// left out of the totals (AVL's `NOLOAD`).
@@ -347,7 +348,7 @@ pub struct Reference {
 pub struct Geometry {
     pub surfaces: Vec<Surface>,
     /// AVL's slender bodies (`BODY`), each a source/doublet line; mirrored
-    /// copies are bodies of their own. Empty for a sail.
+    /// copies are bodies of their own. Only an AVL file gives any.
     pub bodies: Vec<Body>,
     pub reference: Reference,
 }
@@ -364,9 +365,15 @@ pub struct Body {
     /// Radius at each node, m (≥ 0).
     pub radii_m: Vec<f64>,
     /// Multiplier on the body's sources and doublets: 1, or ½ for each of the
-    /// two halves AVL's `iYsym = 1` makes of a body on the symmetry plane.
+    /// two halves AVL's `iYsym = 1` makes of a body whose nose is near the
+    /// symmetry plane (but not on it) or beyond it (aic.f `SRDSET`, `SDFAC`).
     pub strength: f64,
 }
+
+/// The most bodies a geometry may have, mirrored copies included (AVL's `NBMAX`).
+pub const MAX_BODIES: usize = 20;
+/// The most nodes on one body (AVL's `KLMAX`).
+pub const MAX_BODY_NODES: usize = 101;
 
 impl Body {
     /// The body mirrored about the plane `y = y0`.
@@ -391,6 +398,15 @@ impl Body {
                 ..Location::default()
             }
         };
+        if self.nodes_m.len() > MAX_BODY_NODES {
+            return Err(GeometryError::Invalid {
+                at: at("nodes_m")(),
+                reason: format!(
+                    "{} nodes, more than AVL's {MAX_BODY_NODES}",
+                    self.nodes_m.len()
+                ),
+            });
+        }
         if self.nodes_m.len() < 2 || self.radii_m.len() != self.nodes_m.len() {
             return Err(GeometryError::TooFew {
                 at: at("nodes_m")(),
@@ -635,6 +651,18 @@ impl Geometry {
         for (i, body) in self.bodies.iter().enumerate() {
             body.validate(i)?;
         }
+        if self.bodies.len() > MAX_BODIES {
+            return Err(GeometryError::Invalid {
+                at: Location {
+                    body: Some(MAX_BODIES),
+                    ..Location::default()
+                },
+                reason: format!(
+                    "{} bodies (mirror images included), more than AVL's {MAX_BODIES}",
+                    self.bodies.len()
+                ),
+            });
+        }
         self.check_reference_scale()?;
         let count = self.panel_count();
         if count > limits.max_panels {
@@ -649,9 +677,10 @@ impl Geometry {
 }
 
 impl Geometry {
-    /// The largest extent of the sections (leading and trailing edges), metres.
+    /// The largest extent of the sections (leading and trailing edges) and
+    /// the bodies (nodes ± radius), metres.
     pub fn size_m(&self) -> f64 {
-        let points = self
+        let sections = self
             .surfaces
             .iter()
             .flat_map(|s| &s.sections)
@@ -661,6 +690,13 @@ impl Geometry {
                     c.leading_edge_m + Vec3::new(c.chord_m, 0.0, 0.0),
                 ]
             });
+        let bodies = self.bodies.iter().flat_map(|b| {
+            b.nodes_m
+                .iter()
+                .zip(&b.radii_m)
+                .flat_map(|(p, r)| [p - Vec3::repeat(*r), p + Vec3::repeat(*r)])
+        });
+        let points = sections.chain(bodies);
         let (mut lo, mut hi) = (Vec3::repeat(f64::INFINITY), Vec3::repeat(f64::NEG_INFINITY));
         for p in points {
             lo = lo.inf(&p);

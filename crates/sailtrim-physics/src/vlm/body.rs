@@ -21,7 +21,7 @@
 
 use nalgebra::Matrix3;
 
-use super::system::BASE_UNITS;
+use super::system::{BASE_UNITS, unit_velocity};
 use crate::geometry::Body;
 use crate::vector::Vec3;
 
@@ -53,14 +53,18 @@ pub(crate) struct BodyLines {
 }
 
 impl BodyLines {
-    /// `SRDSET`: the segments' unit strengths about `center` at Mach
-    /// number `1/inv_beta`-equivalent (`inv_beta = 1/√(1 − M²)`).
+    /// `SRDSET`: the segments' unit strengths, rotations about `center`,
+    /// with `inv_beta = 1/√(1 − M²)`.
     pub(crate) fn new(bodies: &[Body], center: Vec3, inv_beta: f64) -> BodyLines {
         let mut segments = Vec::new();
         for body in bodies {
             for k in 1..body.nodes_m.len() {
                 let (p1, p2) = (body.nodes_m[k - 1], body.nodes_m[k]);
                 let (r1, r2) = (body.radii_m[k - 1], body.radii_m[k]);
+                if r1 == 0.0 && r2 == 0.0 {
+                    // No source, no doublet: nothing to induce or feel.
+                    continue;
+                }
                 let d = pg(p2 - p1, inv_beta);
                 let length = d.norm();
                 let axis = if length == 0.0 { d } else { d / length };
@@ -70,7 +74,7 @@ impl BodyLines {
                 let mut source = [0.0; BASE_UNITS];
                 let mut doublet = [Vec3::zeros(); BASE_UNITS];
                 for u in 0..BASE_UNITS {
-                    let onset = pg(unit_onset(u, arm), inv_beta);
+                    let onset = pg(unit_velocity(u, arm, Vec3::zeros()), inv_beta);
                     let along = onset.dot(&axis);
                     source[u] = area_change * along;
                     doublet[u] = (onset - axis * along) * (mean_area * length * 2.0);
@@ -118,8 +122,9 @@ impl BodyLines {
         (force, moment)
     }
 
-    /// The derivative of [`BodyLines::loads`] along `du` (exact: AVL's
-    /// `FB_U` leaves the 1/β out of the onset's x derivative at M > 0).
+    /// The derivative of [`BodyLines::loads`] along `du`: exact, unlike
+    /// AVL's `FB_U`, which at M > 0 leaves the 1/β out of the onset's x
+    /// derivative.
     pub(crate) fn loads_derivative(&self, u: &[f64], du: &[f64]) -> (Vec3, Vec3) {
         let (mut force, mut moment) = (Vec3::zeros(), Vec3::zeros());
         for s in &self.segments {
@@ -141,14 +146,6 @@ impl BodyLines {
 
 fn strength(per_unit: &[f64; BASE_UNITS], u: &[f64]) -> f64 {
     per_unit.iter().zip(u).map(|(a, b)| a * b).sum()
-}
-
-/// The onset velocity at `arm` from the reference point for base unit `u`:
-/// a unit freestream along axis `u`, or the air met by a unit rotation
-/// about axis `u − 3` (`arm × e`, AVL's `RROT × WROT`).
-fn unit_onset(u: usize, arm: Vec3) -> Vec3 {
-    let e = [Vec3::x(), Vec3::y(), Vec3::z()];
-    if u < 3 { e[u] } else { arm.cross(&e[u - 3]) }
 }
 
 /// x divided by β (Prandtl–Glauert coordinates).

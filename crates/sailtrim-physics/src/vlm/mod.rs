@@ -2,7 +2,8 @@
 //! [`Lattice`](crate::geometry::mesh::Lattice), flow tangency at the ¾-chord
 //! points, forces by Kutta–Joukowski on the bound vortices, induced drag in
 //! the Trefftz plane, and exact stability and control derivatives from the
-//! unit solutions.
+//! unit solutions. AVL's slender bodies (`body.rs`) add their onset-set
+//! sources and doublets to the flow tangency and their own force to the loads.
 //!
 //! Conventions (as AVL's, so that its numbers compare directly):
 //! - geometry axes x aft, y right (spanwise), z up; the freestream in those

@@ -26,13 +26,12 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::linalg::matmul::matmul;
 use faer::linalg::triangular_solve::solve_unit_lower_triangular_in_place;
-
-use super::body::BodyLines;
 use faer::perm::PermRef;
 use faer::reborrow::{Reborrow, ReborrowMut};
 use faer::{Accum, Mat, MatRef, Par};
 
 use super::VlmError;
+use super::body::BodyLines;
 use super::kernel::trefftz_vortex;
 use super::rows::Horseshoes;
 use crate::geometry::mesh::Lattice;
@@ -179,7 +178,7 @@ impl VlmSystem {
         let clock = Instant::now();
         let rotation_center = lattice.reference.point_m;
         let bodies = BodyLines::new(&lattice.bodies, rotation_center, inv_beta);
-        let mut rhs = unit_right_hand_sides(&lattice, rotation_center, &bodies);
+        let mut rhs = unit_right_hand_sides(&lattice, rotation_center, &bodies, budget)?;
         lu.solve_transposed(&mut rhs);
         spare_matrix::give_back(lu.factors);
         let n = lattice.panel_count();
@@ -526,20 +525,25 @@ pub(crate) fn unit_velocity(k: usize, r: Vec3, center: Vec3) -> Vec3 {
 /// The unit solutions' right-hand sides: minus the normal onset velocity at
 /// each control point, the bodies' velocity included (AVL's `GUCALC` adds it
 /// on NOALBE surfaces too).
-fn unit_right_hand_sides(lattice: &Lattice, center: Vec3, bodies: &BodyLines) -> Mat<f64> {
+fn unit_right_hand_sides(
+    lattice: &Lattice,
+    center: Vec3,
+    bodies: &BodyLines,
+    budget: &Budget,
+) -> Result<Mat<f64>, VlmError> {
     let n = lattice.panel_count();
     let nc = lattice.controls.len();
     let units = BASE_UNITS * (1 + nc);
-    let body_velocity: Vec<[Vec3; BASE_UNITS]> = if bodies.is_empty() {
-        Vec::new()
-    } else {
-        lattice
-            .panels
-            .iter()
-            .map(|p| bodies.velocity_per_unit(p.control_point))
-            .collect()
-    };
-    Mat::from_fn(n, units, |i, col| {
+    let mut body_velocity: Vec<[Vec3; BASE_UNITS]> = Vec::new();
+    if !bodies.is_empty() {
+        for (i, p) in lattice.panels.iter().enumerate() {
+            if i % ROWS_PER_CHECK == 0 {
+                budget.check()?;
+            }
+            body_velocity.push(bodies.velocity_per_unit(p.control_point));
+        }
+    }
+    Ok(Mat::from_fn(n, units, |i, col| {
         let panel = &lattice.panels[i];
         let block = col / BASE_UNITS;
         let k = col % BASE_UNITS;
@@ -552,12 +556,13 @@ fn unit_right_hand_sides(lattice: &Lattice, center: Vec3, bodies: &BodyLines) ->
             return 0.0;
         }
         let body = body_velocity.get(i).map_or(0.0, |w| -w[k].dot(&normal));
-        // AVL's NOALBE: such a surface's tangency ignores the freestream.
-        if k < 3 && !lattice.strips[panel.strip].sees_freestream {
+        // AVL's NOALBE: such a surface's tangency ignores the freestream and
+        // the rotation (asetup.f GUCALC sets neither for it).
+        if !lattice.strips[panel.strip].sees_freestream {
             return body;
         }
         body - unit_velocity(k, panel.control_point, center).dot(&normal)
-    })
+    }))
 }
 
 /// Midpoints whose velocity rows go into one matrix product.

@@ -414,15 +414,46 @@ fn the_loads_from_the_bilinear_forms_equal_the_panel_sums_on_every_file() {
 /// notes); its p, q, r derivatives are compared as AVL reports them.
 #[test]
 fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
-    let text = std::fs::read_to_string(dir().join("body_derivatives.json")).expect("json");
-    let refs: serde_json::Value = serde_json::from_str(&text).expect("parses");
-    let mut failures = Vec::new();
-    let mut worst = 0.0f64;
+    let refs = json_file("body_derivatives.json");
     let cases = refs["cases"].as_object().expect("cases").iter();
     let at_mach = refs["mach_cases"].as_object().expect("mach_cases").iter();
+    let mut failures = Vec::new();
     for (name, case) in cases.chain(at_mach) {
+        assert!(
+            !parse_case(name).geometry.bodies.is_empty(),
+            "{name} has a body"
+        );
+        failures.extend(compare_runs(name, case));
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A NOALBE surface at sideslip and rates (`noalbe_rates.json`, from
+/// `noalbe_rates.py`): AVL sets neither the freestream nor the rotation on
+/// its control points, so its rate derivatives show whether the rotation is
+/// left out too.
+#[test]
+fn a_noalbe_surface_ignores_the_rotation_as_avl_does() {
+    let refs = json_file("noalbe_rates.json");
+    let case = &refs["cases"]["m09_flags.avl"];
+    let failures = compare_runs("m09_flags.avl", case);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+fn json_file(name: &str) -> serde_json::Value {
+    let text = std::fs::read_to_string(dir().join(name)).expect("json file");
+    serde_json::from_str(&text).expect("parses")
+}
+
+/// The runs of `case` (forces, and derivatives in α, β, p, q, r) against
+/// sailtrim on `name`: the failures beyond 1e-4 (the rows are printed). With
+/// `without_body` runs, the glider's derivatives that its body moves most
+/// must move by more than the tolerance.
+fn compare_runs(name: &str, case: &serde_json::Value) -> Vec<String> {
+    let mut failures = Vec::new();
+    let mut worst = 0.0f64;
+    {
         let file = parse_case(name);
-        assert!(!file.geometry.bodies.is_empty(), "{name} has a body");
         let lateral = !file.warnings.iter().any(|w| w.keyword == "iYsym");
         let lattice = Lattice::new(&file.geometry, &GeometryLimits::default()).expect("lattice");
         let controls = lattice.controls.len();
@@ -431,10 +462,9 @@ fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
         let mach = case.get("mach").and_then(serde_json::Value::as_f64);
         let system = VlmSystem::new(lattice, mach.unwrap_or(file.mach)).expect("system");
         let runs = case["runs"].as_array().expect("runs");
-        let bare = case["without_body"]["runs"]
-            .as_array()
-            .expect("without_body");
-        for (run, without) in runs.iter().zip(bare) {
+        let bare = case["without_body"]["runs"].as_array();
+        for (k, run) in runs.iter().enumerate() {
+            let without = bare.map(|b| &b[k]);
             let alpha = num(run, "alpha_deg").to_radians();
             let condition = Condition {
                 alpha_rad: alpha,
@@ -447,7 +477,6 @@ fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
             let r = system
                 .evaluate_with_derivatives(&condition)
                 .expect("evaluate");
-            let c = r.coefficients();
             let d = r.derivatives.as_ref().expect("derivatives");
             let (sa, ca) = alpha.sin_cos();
             let (sb, cb) = condition.beta_rad.sin_cos();
@@ -551,11 +580,12 @@ fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
                     if !lateral && matches!(q, "CY" | "Cl'" | "Cn'") {
                         continue;
                     }
-                    let effect = avl - without[source][&key].as_f64().unwrap_or(avl);
-                    if matches!(key.as_str(), "dCn'/dbeta" | "dCm/dq'" | "dCn'/dr'")
+                    if let Some(without) = without
+                        && matches!(key.as_str(), "dCn'/dbeta" | "dCm/dq'" | "dCn'/dr'")
                         && name == "a1_glider.avl"
                     {
                         // The body matters here: without it the test fails.
+                        let effect = avl - without[source][&key].as_f64().unwrap_or(avl);
                         assert!(effect.abs() > 1e-2 * avl.abs().max(1e-2), "{key}");
                     }
                     rows.push((key, value, avl, 1e-2));
@@ -580,6 +610,6 @@ fn sideslip_and_rate_derivatives_with_bodies_match_avl() {
             }
         }
     }
-    println!("worst relative difference {worst:.1e}");
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    println!("{name}: worst relative difference {worst:.1e}");
+    failures
 }
