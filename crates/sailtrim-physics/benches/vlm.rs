@@ -39,13 +39,13 @@ fn benches(c: &mut Criterion) {
             group.measurement_time(Duration::from_secs(5));
         }
         group.bench_with_input(BenchmarkId::new("assembly", n), &lattice, |b, l| {
-            b.iter(|| black_box(assemble_influence_matrix(l)))
+            b.iter(|| black_box(assemble_influence_matrix(l).expect("memory")))
         });
-        let aic = assemble_influence_matrix(&lattice);
+        let aic = assemble_influence_matrix(&lattice).expect("memory");
         // The copy of the matrix is set-up, not timed: the factorization works in place.
         group.bench_with_input(BenchmarkId::new("lu_factorization", n), &aic, |b, a| {
             b.iter_batched(
-                || a.clone(),
+                || a.try_clone().expect("memory"),
                 |m| black_box(Lu::factor(m).expect("regular")),
                 BatchSize::LargeInput,
             )
@@ -55,7 +55,7 @@ fn benches(c: &mut Criterion) {
             &aic,
             |b, a| {
                 b.iter_batched(
-                    || a.clone(),
+                    || a.try_clone().expect("memory"),
                     |m| black_box(Lu::factor_unblocked(m).expect("regular")),
                     BatchSize::LargeInput,
                 )

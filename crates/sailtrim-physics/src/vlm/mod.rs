@@ -19,12 +19,14 @@
 
 mod bilinear;
 mod body;
+mod dense;
 mod evaluate;
 pub mod kernel;
 mod rows;
 mod rows_v4;
 mod system;
 
+pub use dense::DenseMatrix;
 pub use evaluate::{AeroResult, Coefficients, Derivatives, Sensitivity, StripLoad};
 pub use system::{Budget, Lu, PhaseTimes, VlmSystem, assemble_influence_matrix};
 
@@ -72,6 +74,8 @@ pub enum VlmError {
     DeadlineExceeded,
     #[error("building the vortex-lattice system was cancelled")]
     Cancelled,
+    #[error("the influence matrix needs {bytes} bytes, more memory than is available")]
+    OutOfMemory { bytes: usize },
 }
 
 /// The lattice alone at one condition, as `/v1/aero` and `sailtrim vlm`

@@ -32,6 +32,7 @@ use faer::{Accum, Mat, MatRef, Par};
 
 use super::VlmError;
 use super::body::BodyLines;
+use super::dense::DenseMatrix;
 use super::kernel::trefftz_vortex;
 use super::rows::Horseshoes;
 use crate::geometry::mesh::Lattice;
@@ -242,13 +243,10 @@ pub(crate) const CORE_PER_STRIP_WIDTH: f64 = 2.0;
 /// The transposed influence matrix `Aᵀ`, at Mach 0, where `A[i][j]` is the
 /// normal velocity at control point `i` induced by unit horseshoe `j`.
 /// Public so that benches can time the assembly alone.
-pub fn assemble_influence_matrix(lattice: &Lattice) -> Mat<f64> {
+pub fn assemble_influence_matrix(lattice: &Lattice) -> Result<DenseMatrix, VlmError> {
     let horseshoes = Horseshoes::new(lattice, 1.0, CORE_PER_STRIP_WIDTH);
     let own = horseshoes.component_of_each_panel();
-    match influence_matrix(lattice, &horseshoes, &own, &Budget::unlimited()) {
-        Ok(m) => m,
-        Err(_) => unreachable!("an unlimited budget never runs out"),
-    }
+    influence_matrix(lattice, &horseshoes, &own, &Budget::unlimited())
 }
 
 fn influence_matrix(
@@ -256,26 +254,26 @@ fn influence_matrix(
     horseshoes: &Horseshoes,
     own: &[usize],
     budget: &Budget,
-) -> Result<Mat<f64>, VlmError> {
+) -> Result<DenseMatrix, VlmError> {
     let panels = &lattice.panels;
     let n = panels.len();
     // Row i of A (the normal wash at control point i) is column i of Aᵀ,
     // contiguous in faer's column-major storage: the system keeps Aᵀ.
     // Every entry is written below, so a spare matrix needs no clearing.
-    let mut at = spare_matrix::take(n);
+    let mut at = spare_matrix::take(n)?;
     for (i, p) in panels.iter().enumerate() {
         if i % ROWS_PER_CHECK == 0 {
             budget.check()?;
         }
         if let Some(strip) = kutta_free(lattice, i) {
             // AVL's NOWAKE (asetup.f SETUP): this row is Σ_strip Γ = 0.
-            for (j, a) in at.col_as_slice_mut(i).iter_mut().enumerate() {
+            for (j, a) in at.col_mut(i).iter_mut().enumerate() {
                 let k = j.wrapping_sub(strip.first_panel);
                 *a = if k < strip.panel_count { 1.0 } else { 0.0 };
             }
             continue;
         }
-        horseshoes.normal_wash(p.control_point, p.normal, own[i], at.col_as_slice_mut(i));
+        horseshoes.normal_wash(p.control_point, p.normal, own[i], at.col_mut(i));
     }
     Ok(at)
 }
@@ -285,31 +283,28 @@ fn influence_matrix(
 /// costs its first touch (a page fault and the kernel's clearing per 4 KiB:
 /// at 608 panels about 700 faults, a fifth of the assembly's time).
 mod spare_matrix {
-    use super::{Mat, RefCell};
+    use super::{DenseMatrix, RefCell, VlmError};
 
     /// Larger matrices (over about 2 000 panels) are given back to the
     /// allocator: a worker thread keeps at most this much.
     const MAX_BYTES: usize = 32 << 20;
 
     thread_local! {
-        static SPARE: RefCell<Option<Mat<f64>>> = const { RefCell::new(None) };
+        static SPARE: RefCell<Option<DenseMatrix>> = const { RefCell::new(None) };
     }
 
     /// An `n × n` matrix, with the spare's storage when there is one; its
     /// entries are unspecified (zero, or what the last system left).
-    pub(super) fn take(n: usize) -> Mat<f64> {
+    pub(super) fn take(n: usize) -> Result<DenseMatrix, VlmError> {
         match SPARE.with(|s| s.borrow_mut().take()) {
-            Some(mut m) => {
-                m.resize_with(n, n, |_, _| 0.0);
-                m
-            }
-            None => Mat::zeros(n, n),
+            Some(m) => m.reshaped(n),
+            None => DenseMatrix::zeros(n),
         }
     }
 
     /// Keeps `m`'s storage for the next [`take`] on this thread.
-    pub(super) fn give_back(m: Mat<f64>) {
-        if m.nrows() * m.ncols() * std::mem::size_of::<f64>() <= MAX_BYTES {
+    pub(super) fn give_back(m: DenseMatrix) {
+        if m.mapped_bytes() <= MAX_BYTES {
             SPARE.with(|s| *s.borrow_mut() = Some(m));
         }
     }
@@ -325,9 +320,9 @@ fn kutta_free(lattice: &Lattice, i: usize) -> Option<&crate::geometry::mesh::Str
 /// LU factors with partial pivoting, computed in place in the matrix itself
 /// (no copies of L and U: at N = 1000 those would be 16 MB of fresh pages).
 /// Single-threaded: the service runs one solve per core.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Lu {
-    factors: Mat<f64>,
+    factors: DenseMatrix,
     perm: Vec<usize>,
     perm_inverse: Vec<usize>,
 }
@@ -341,7 +336,7 @@ const LU_UPDATE_COLUMNS: usize = 512;
 
 impl Lu {
     /// Factors `matrix` in place; a zero or vanishing pivot is [`VlmError::Singular`].
-    pub fn factor(matrix: Mat<f64>) -> Result<Lu, VlmError> {
+    pub fn factor(matrix: DenseMatrix) -> Result<Lu, VlmError> {
         Self::factor_with(matrix, &Budget::unlimited())
     }
 
@@ -349,11 +344,8 @@ impl Lu {
     /// and blocked: each panel of [`LU_PANEL`] columns is factored by faer
     /// (pivoting over all rows below), its row swaps are applied to the
     /// columns on both sides, then `U₁₂ = L₁₁⁻¹A₁₂` and `A₂₂ −= L₂₁U₁₂`.
-    pub fn factor_with(mut matrix: Mat<f64>, budget: &Budget) -> Result<Lu, VlmError> {
+    pub fn factor_with(mut matrix: DenseMatrix, budget: &Budget) -> Result<Lu, VlmError> {
         let n = matrix.nrows();
-        if matrix.ncols() != n {
-            return Err(VlmError::Singular);
-        }
         // perm[i]: the row of the original matrix now at row i (faer's convention).
         let mut perm: Vec<usize> = (0..n).collect();
         let mut panel_perm = vec![0usize; n];
@@ -385,7 +377,7 @@ impl Lu {
             if pp.iter().enumerate().any(|(r, &p)| r != p) {
                 // The panel's row swaps, on the columns left and right of it.
                 for j in (0..k).chain(k + width..n) {
-                    let col = &mut matrix.col_as_slice_mut(j)[k..];
+                    let col = &mut matrix.col_mut(j)[k..];
                     for (m, &p) in moved.iter_mut().zip(pp) {
                         *m = col[p];
                     }
@@ -420,7 +412,7 @@ impl Lu {
             }
             k += width;
         }
-        check_pivots((0..n).map(|i| matrix[(i, i)]))?;
+        check_pivots((0..n).map(|i| matrix.as_ref()[(i, i)]))?;
         let mut perm_inverse = vec![0usize; n];
         for (i, &p) in perm.iter().enumerate() {
             perm_inverse[p] = i;
@@ -435,7 +427,7 @@ impl Lu {
     /// Factors `matrix` in place with faer's own (recursive) LU, without
     /// budget checks: the reference that [`Lu::factor_with`] is compared
     /// with, in its tests and in the benches.
-    pub fn factor_unblocked(mut matrix: Mat<f64>) -> Result<Lu, VlmError> {
+    pub fn factor_unblocked(mut matrix: DenseMatrix) -> Result<Lu, VlmError> {
         let n = matrix.nrows();
         let mut perm = vec![0usize; n];
         let mut perm_inverse = vec![0usize; n];
@@ -449,7 +441,7 @@ impl Lu {
             MemStack::new(&mut buffer),
             Default::default(),
         );
-        check_pivots((0..n).map(|i| matrix[(i, i)]))?;
+        check_pivots((0..n).map(|i| matrix.as_ref()[(i, i)]))?;
         Ok(Lu {
             factors: matrix,
             perm,
@@ -685,8 +677,9 @@ mod tests {
         for n in [5, LU_PANEL, LU_PANEL + 38, 3 * LU_PANEL + 1] {
             let a = matrix(n);
             let b = Mat::from_fn(n, 3, |i, k| ((i + 1) * (k + 2)) as f64 % 7.0 - 3.0);
-            let blocked = Lu::factor(a.clone()).expect("regular");
-            let reference = Lu::factor_unblocked(a.clone()).expect("regular");
+            let dense = || DenseMatrix::copy_of(a.as_ref()).expect("memory");
+            let blocked = Lu::factor(dense()).expect("regular");
+            let reference = Lu::factor_unblocked(dense()).expect("regular");
             for transposed in [false, true] {
                 let (mut x, mut y) = (b.clone(), b.clone());
                 if transposed {
@@ -723,6 +716,7 @@ mod tests {
         for i in 0..a.nrows() {
             a[(i, 7)] = 2.0 * a[(i, 3)];
         }
+        let a = DenseMatrix::copy_of(a.as_ref()).expect("memory");
         assert_eq!(Lu::factor(a).err(), Some(VlmError::Singular));
     }
 
@@ -730,13 +724,21 @@ mod tests {
     fn a_spent_budget_stops_the_factorization() {
         let past = Budget::until(Instant::now());
         assert_eq!(
-            Lu::factor_with(matrix(10), &past).err(),
+            Lu::factor_with(
+                DenseMatrix::copy_of(matrix(10).as_ref()).expect("memory"),
+                &past
+            )
+            .err(),
             Some(VlmError::DeadlineExceeded)
         );
         let flag = Arc::new(AtomicBool::new(true));
         let cancelled = Budget::unlimited().cancelled_by(flag);
         assert_eq!(
-            Lu::factor_with(matrix(10), &cancelled).err(),
+            Lu::factor_with(
+                DenseMatrix::copy_of(matrix(10).as_ref()).expect("memory"),
+                &cancelled
+            )
+            .err(),
             Some(VlmError::Cancelled)
         );
     }
