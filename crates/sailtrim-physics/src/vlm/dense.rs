@@ -4,8 +4,8 @@
 //! Why: a fresh process touches every page of the N × N matrix once (the
 //! assembly writes it, the LU factors it in place). With 4 KiB pages that is
 //! one page fault per 512 entries — 1,800 at 960 panels — and on the
-//! virtual machines the service runs on each fault costs microseconds: the
-//! faults were a fifth of a whole `sailtrim vlm` process at 960 panels.
+//! virtual machines the service runs on each fault costs microseconds
+//! (about 15 % of a whole 960-panel `sailtrim vlm` process, measured).
 //! Huge pages cut them 512-fold. Where the kernel gives none (THP off, or
 //! a small matrix) the mapping is ordinary zeroed memory; nothing else
 //! changes.
