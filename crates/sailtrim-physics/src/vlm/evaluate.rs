@@ -116,6 +116,8 @@ struct Inputs {
     coef: Vec<f64>,
     freestream: Vec3,
     lift_dir: Vec3,
+    /// The bodies' force and moment about the rotation centre (`body.rs`).
+    body_loads: (Vec3, Vec3),
 }
 
 /// Circulation and local velocity at each panel for a superposition vector.
@@ -332,6 +334,7 @@ impl VlmSystem {
             coef: self.expand(&base, &condition.controls_rad),
             freestream,
             lift_dir: Vec3::new(-sa, 0.0, ca),
+            body_loads: self.bodies.loads(&base),
         }
     }
 
@@ -534,7 +537,7 @@ impl VlmSystem {
             });
         }
         let induced_drag = trefftz_drag_per_q * Q;
-        let (body_force, body_moment) = self.bodies.loads(&inputs.coef[..BASE_UNITS]);
+        let (body_force, body_moment) = inputs.body_loads;
         moment += body_moment;
         let applied = force + body_force;
         let total = applied
@@ -733,10 +736,10 @@ impl VlmSystem {
             + self.trefftz_drag_per_q(&field.strip_gamma, &d.strip_gamma))
             * Q;
         // The bodies' force: no part in the near-field or Trefftz drag.
-        let base = &inputs.coef[..BASE_UNITS];
-        let (body_force, _) = self.bodies.loads(base);
-        let (d_body_force, d_body_moment) =
-            self.bodies.loads_derivative(base, &dcoef[..BASE_UNITS]);
+        let (body_force, _) = inputs.body_loads;
+        let (d_body_force, d_body_moment) = self
+            .bodies
+            .loads_derivative(&inputs.coef[..BASE_UNITS], &dcoef[..BASE_UNITS]);
         dmoment += d_body_moment;
         let applied = force + profile + body_force;
         let d_applied = dforce + d_body_force;
