@@ -480,20 +480,10 @@ pub fn parse_avl_within(
                 let section = in_section(&mut current, line, "AFILE")?;
                 let (x1, x2) = chord_range(line);
                 let data = reader.data(line, "AFILE", "an airfoil file name")?;
-                let file = file_name(data)?;
-                let text = airfoils(&file).ok_or_else(|| AvlError::MissingAirfoil {
-                    line: data.number,
-                    keyword: "AFILE".into(),
-                    file: file.clone(),
-                })?;
-                let airfoil_error = |source| AvlError::Airfoil {
-                    line: data.number,
-                    keyword: "AFILE".into(),
-                    file: file.clone(),
-                    source,
-                };
-                let airfoil = Airfoil::parse(&text).map_err(airfoil_error)?;
-                section.camber = airfoil.camber(x1, x2).map_err(airfoil_error)?;
+                let (file, airfoil) = contour_file(data, "AFILE", airfoils)?;
+                section.camber = airfoil
+                    .camber(x1, x2)
+                    .map_err(|e| file_error(data, "AFILE", &file, e))?;
                 section.camber_line = Some(data.number);
                 if airfoil.format == AirfoilFormat::Lednicer {
                     warnings.push(Warning {
@@ -818,6 +808,33 @@ fn file_name(line: Line<'_>) -> Result<String, AvlError> {
     }
 }
 
+/// The coordinate file an `AFILE` or `BFILE` data line names, parsed:
+/// its name and contour, or the line's error (no text given, or unreadable).
+fn contour_file(
+    data: Line<'_>,
+    keyword: &str,
+    files: &dyn Fn(&str) -> Option<String>,
+) -> Result<(String, Airfoil), AvlError> {
+    let file = file_name(data)?;
+    let text = files(&file).ok_or_else(|| AvlError::MissingAirfoil {
+        line: data.number,
+        keyword: keyword.into(),
+        file: file.clone(),
+    })?;
+    let contour = Airfoil::parse(&text).map_err(|e| file_error(data, keyword, &file, e))?;
+    Ok((file, contour))
+}
+
+/// A coordinate file that could not be used, at its data line.
+fn file_error(data: Line<'_>, keyword: &str, file: &str, source: AirfoilError) -> AvlError {
+    AvlError::Airfoil {
+        line: data.number,
+        keyword: keyword.into(),
+        file: file.into(),
+        source,
+    }
+}
+
 /// An integer given as a number (iYsym, iZsym, Lcomp).
 fn flag(value: f64, name: &str, line: Line<'_>) -> Result<i64, AvlError> {
     if value.fract() != 0.0 || value.abs() > 1e9 {
@@ -1010,19 +1027,7 @@ impl BodyDraft {
                 // ainput.f 3.52: an `xfmin xfmax` on the keyword line is read
                 // and not used for a body.
                 let data = reader.data(line, "BFILE", "a body file name")?;
-                let file = file_name(data)?;
-                let text = airfoils(&file).ok_or_else(|| AvlError::MissingAirfoil {
-                    line: data.number,
-                    keyword: "BFILE".into(),
-                    file: file.clone(),
-                })?;
-                let error = |source| AvlError::Airfoil {
-                    line: data.number,
-                    keyword: "BFILE".into(),
-                    file: file.clone(),
-                    source,
-                };
-                let contour = Airfoil::parse(&text).map_err(error)?;
+                let (file, contour) = contour_file(data, "BFILE", airfoils)?;
                 if contour.format == AirfoilFormat::Lednicer {
                     return Err(invalid(
                         data,
@@ -1043,7 +1048,10 @@ impl BodyDraft {
                         ),
                     });
                 }
-                self.shape = Some((contour.body_line().map_err(error)?, data.number));
+                let shape = contour
+                    .body_line()
+                    .map_err(|e| file_error(data, "BFILE", &file, e))?;
+                self.shape = Some((shape, data.number));
             }
             _ => return Ok(false),
         }
