@@ -423,9 +423,13 @@ pub fn run(command: Command) -> Result<String, CliError> {
     }
 }
 
+/// The deadline of a single command's request, whose lattice may be built
+/// on every core of the machine (the answer is the same on any number).
 fn deadline(limits: &RequestLimits) -> Result<run::Deadline, CliError> {
+    let threads = std::thread::available_parallelism().map_or(1, usize::from);
     limits
         .deadline_from_now()
+        .map(|d| run::Deadline { threads, ..d })
         .map_err(|m| InputError::field("--deadline-s", m).into())
 }
 

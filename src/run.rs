@@ -26,17 +26,22 @@ use crate::wire::request::AnalysisRequest;
 use crate::wire::response::AnalysisResponse;
 use crate::wire::vlm::{VlmRequest, VlmResponse, vlm_error};
 
-/// When the work must stop, and the deadline's length for the message.
+/// When the work must stop, the deadline's length for the message, and the
+/// threads the lattice's build may use: the command line lends one request
+/// the machine's cores, the service's pool one core per request.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Deadline {
     pub at: Instant,
     pub seconds: f64,
+    pub threads: usize,
 }
 
 /// The lattice's build stops at the deadline too: at the service's panel
 /// cap the kernels and the LU take seconds.
 fn budget(deadline: Option<Deadline>) -> Budget {
-    deadline.map_or_else(Budget::unlimited, |d| Budget::until(d.at))
+    deadline.map_or_else(Budget::unlimited, |d| {
+        Budget::until(d.at).with_threads(d.threads)
+    })
 }
 
 /// Validates and converts `request`, building its lattice within `deadline`.

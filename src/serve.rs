@@ -79,6 +79,7 @@ impl RequestLimits {
         Ok(crate::run::Deadline {
             at: std::time::Instant::now() + std::time::Duration::from_secs_f64(s),
             seconds: s,
+            threads: 1,
         })
     }
 }

@@ -33,6 +33,8 @@ where
     let deadline = Deadline {
         at: Instant::now() + Duration::from_secs_f64(seconds),
         seconds,
+        // The pool already runs one request per core.
+        threads: 1,
     };
     let result = state
         .pool

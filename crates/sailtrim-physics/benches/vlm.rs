@@ -3,6 +3,9 @@
 //! that checks a deadline between blocks, and faer's own recursive LU beside
 //! it), and a full analysis (mesh, assembly, factorization, unit solutions,
 //! loads with all derivatives), plus the per-condition cost once factored.
+//! The plate is its own mirror image, so `full_analysis` solves it as two
+//! halves; `full_analysis_whole` solves the same lattice whole, the cost of
+//! a lattice without that symmetry.
 //! Peers (AVL, OpenBLAS) are timed by `benches/peers/run_peers.py` at the
 //! same sizes.
 
@@ -13,7 +16,7 @@ use std::time::Duration;
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::reference::rectangular_plate;
-use sailtrim_physics::vlm::{Condition, Lu, VlmSystem, assemble_influence_matrix};
+use sailtrim_physics::vlm::{Budget, Condition, Lu, VlmSystem, assemble_influence_matrix};
 
 const SIZES: [(usize, usize); 3] = [(20, 8), (60, 16), (120, 24)];
 
@@ -72,6 +75,22 @@ fn benches(c: &mut Criterion) {
                 )
             })
         });
+        group.bench_with_input(
+            BenchmarkId::new("full_analysis_whole", n),
+            &geometry,
+            |b, g| {
+                b.iter(|| {
+                    let lattice = Lattice::new(g, &limits).expect("valid geometry");
+                    let (system, _) = VlmSystem::build_whole(lattice, 0.0, &Budget::unlimited())
+                        .expect("regular system");
+                    black_box(
+                        system
+                            .evaluate_with_derivatives(&condition())
+                            .expect("valid condition"),
+                    )
+                })
+            },
+        );
         let system = VlmSystem::new(lattice, 0.0).expect("regular system");
         group.bench_with_input(
             BenchmarkId::new("condition_with_derivatives", n),

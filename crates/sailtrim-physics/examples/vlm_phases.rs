@@ -1,35 +1,50 @@
 //! Prints the time of each phase of a VLM analysis — the reference sail
 //! (608 panels, one control) and a rectangular AR 6 plate at 160, 960 and
-//! 2 880 panels — the fastest of five builds each, a quick complement to the
-//! criterion benches. `cargo run --release -p sailtrim-physics --example vlm_phases`.
+//! 2 880 panels, the plate both as the two mirror halves it is solved as
+//! and whole (as a lattice without that symmetry would be) — the fastest of
+//! five builds each, a quick complement to the criterion benches. `cargo run --release -p sailtrim-physics --example vlm_phases
+//! [-- THREADS]`: the build on THREADS threads (default 1).
 
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::reference::{self, rectangular_plate};
-use sailtrim_physics::vlm::{Condition, PhaseTimes, VlmSystem};
+use sailtrim_physics::vlm::{Budget, Condition, PhaseTimes, VlmSystem};
 
 fn main() {
-    let cases = [
-        (
-            "reference sail",
-            reference::sail().to_geometry().expect("valid"),
-        ),
-        ("plate 20×8", rectangular_plate(20, 8)),
-        ("plate 60×16", rectangular_plate(60, 16)),
-        ("plate 120×24", rectangular_plate(120, 24)),
-    ];
+    let threads: usize = std::env::args()
+        .nth(1)
+        .map_or(1, |t| t.parse().expect("THREADS is a whole number"));
+    let budget = Budget::unlimited().with_threads(threads);
+    let mut cases = vec![(
+        "reference sail",
+        reference::sail().to_geometry().expect("valid"),
+        false,
+    )];
+    for (name, ns, nc) in [
+        ("plate 20×8", 20, 8),
+        ("plate 60×16", 60, 16),
+        ("plate 120×24", 120, 24),
+    ] {
+        cases.push((name, rectangular_plate(ns, nc), false));
+        cases.push((name, rectangular_plate(ns, nc), true));
+    }
     println!(
         "| case | panels | units | mesh | assembly | LU | unit solves | induced + Trefftz | loads + derivatives | total (ms) |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|");
-    for (name, g) in cases {
+    for (name, g, whole) in cases {
         let mut best: Option<(f64, PhaseTimes, f64, usize, usize)> = None;
         for _ in 0..5 {
             let t = std::time::Instant::now();
             let lattice = Lattice::new(&g, &GeometryLimits::default()).expect("valid");
             let mesh = t.elapsed().as_secs_f64();
             let n = lattice.panel_count();
-            let (system, times) = VlmSystem::with_times(lattice, 0.0).expect("regular");
+            let build = if whole {
+                VlmSystem::build_whole
+            } else {
+                VlmSystem::build
+            };
+            let (system, times) = build(lattice, 0.0, &budget).expect("regular");
             let t = std::time::Instant::now();
             let c = Condition {
                 alpha_rad: 5f64.to_radians(),
@@ -49,7 +64,8 @@ fn main() {
         };
         let mesh = total - t.kernels_s() - t.factorization_s - t.unit_solves_s;
         println!(
-            "| {name} | {n} | {units} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.3} | {:.2} |",
+            "| {name}{} | {n} | {units} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.3} | {:.2} |",
+            if whole { " whole" } else { "" },
             mesh * 1e3,
             t.assembly_s * 1e3,
             t.factorization_s * 1e3,

@@ -33,10 +33,12 @@ impl DenseMatrix {
             .and_then(|e| e.checked_mul(std::mem::size_of::<f64>()))
             .ok_or(VlmError::OutOfMemory { bytes: usize::MAX })?;
         // Small matrices stay on ordinary pages: a huge page would be
-        // mostly unused.
-        let huge = bytes >= HUGE_PAGE;
+        // mostly unused. Larger ones get whole huge pages, the last one
+        // included (the kernel gives one only where a whole aligned 2 MiB
+        // lies inside the mapping), and room to align the start.
+        let huge = bytes >= HUGE_PAGE / 2;
         let len = if huge {
-            bytes + HUGE_PAGE
+            bytes.next_multiple_of(HUGE_PAGE) + HUGE_PAGE
         } else {
             bytes.max(1)
         };

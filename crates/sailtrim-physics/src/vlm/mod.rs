@@ -22,6 +22,8 @@ mod body;
 mod dense;
 mod evaluate;
 pub mod kernel;
+mod mirror;
+mod parallel;
 mod rows;
 mod rows_v4;
 mod system;

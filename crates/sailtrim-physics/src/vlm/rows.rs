@@ -47,7 +47,19 @@ pub(crate) struct Horseshoes {
 
 impl Horseshoes {
     pub(crate) fn new(lattice: &Lattice, inv_beta: f64, core_per_width: f64) -> Horseshoes {
-        let n = lattice.panel_count();
+        let order: Vec<usize> = (0..lattice.panel_count()).collect();
+        Self::in_order(lattice, inv_beta, core_per_width, &order)
+    }
+
+    /// The horseshoes of the panels `order` (a permutation of the lattice's),
+    /// in that order: the rows come out indexed by position in `order`.
+    pub(crate) fn in_order(
+        lattice: &Lattice,
+        inv_beta: f64,
+        core_per_width: f64,
+        order: &[usize],
+    ) -> Horseshoes {
+        let n = order.len();
         let mut h = Horseshoes {
             ax: Vec::with_capacity(n),
             ay: Vec::with_capacity(n),
@@ -63,7 +75,8 @@ impl Horseshoes {
             inv_beta,
             arch: Arch::new(),
         };
-        for p in &lattice.panels {
+        for &i in order {
+            let p = &lattice.panels[i];
             let (a, b) = (p.bound_a, p.bound_b);
             h.ax.push(a.x * inv_beta);
             h.ay.push(a.y);
@@ -77,9 +90,7 @@ impl Horseshoes {
             let width = lattice.strips[p.strip].width_m;
             h.core4.push((core_per_width * width).powi(4));
         }
-        let component = |panel: usize| {
-            lattice.surfaces[lattice.strips[lattice.panels[panel].strip].surface].component
-        };
+        let component = |k: usize| component_of(lattice, order[k]);
         let mut start = 0;
         for j in 1..=n {
             if j == n || component(j) != component(start) {
@@ -89,16 +100,6 @@ impl Horseshoes {
             }
         }
         h
-    }
-
-    /// The component id ([`Horseshoes::component_ids`]) of every panel.
-    pub(crate) fn component_of_each_panel(&self) -> Vec<usize> {
-        let n = self.components.last().map_or(0, |r| r.end);
-        let mut own = vec![0; n];
-        for (r, &id) in self.components.iter().zip(&self.component_ids) {
-            own[r.clone()].iter_mut().for_each(|o| *o = id);
-        }
-        own
     }
 
     /// The normal wash `v·n` at `p` from every horseshoe, into `out`; `own`
@@ -167,6 +168,11 @@ impl Horseshoes {
             });
         }
     }
+}
+
+/// The component ([`LatticeSurface::component`](crate::geometry::mesh::LatticeSurface::component)) of panel `i`.
+pub(crate) fn component_of(lattice: &Lattice, i: usize) -> usize {
+    lattice.surfaces[lattice.strips[lattice.panels[i].strip].surface].component
 }
 
 /// The horseshoes of one component seen from one point.

@@ -34,6 +34,8 @@ use super::VlmError;
 use super::body::BodyLines;
 use super::dense::DenseMatrix;
 use super::kernel::trefftz_vortex;
+use super::mirror::Mirror;
+use super::parallel;
 use super::rows::Horseshoes;
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
@@ -87,13 +89,16 @@ impl PhaseTimes {
     }
 }
 
-/// How long building a system may take, and a flag that cancels it. A
-/// blocking solve cannot be stopped from outside, so it checks these itself:
-/// every few rows of the kernels and between the blocks of the factorization.
+/// How long building a system may take, a flag that cancels it, and how
+/// many threads it may use. A blocking solve cannot be stopped from outside,
+/// so it checks the first two itself: every few rows of the kernels and
+/// between the blocks of the factorization.
 #[derive(Debug, Clone, Default)]
 pub struct Budget {
     deadline: Option<Instant>,
     cancel: Option<Arc<AtomicBool>>,
+    /// 0 and 1 both mean the calling thread alone.
+    threads: usize,
 }
 
 impl Budget {
@@ -106,8 +111,21 @@ impl Budget {
     pub fn until(deadline: Instant) -> Budget {
         Budget {
             deadline: Some(deadline),
-            cancel: None,
+            ..Budget::default()
         }
+    }
+
+    /// Lets the build run on up to `threads` threads (the calling one
+    /// included): a single request on an otherwise idle machine. A pool that
+    /// already runs one build per core leaves it at one.
+    pub fn with_threads(mut self, threads: usize) -> Budget {
+        self.threads = threads;
+        self
+    }
+
+    /// The threads the build may use, at least 1.
+    pub fn threads(&self) -> usize {
+        self.threads.max(1)
     }
 
     /// Also gives up once `flag` is set (e.g. the client went away).
@@ -132,9 +150,15 @@ impl Budget {
     }
 }
 
+/// Panels per thread below which a build stays on fewer threads than its
+/// budget lends: at 608 panels a second thread cost more CPU (its stack,
+/// its allocator's fresh pages, the LU's serial panels) than it saved in
+/// time; from about a thousand panels it shortens the build (`vlm_phases`).
+const MIN_PANELS_PER_THREAD: usize = 512;
+
 /// Rows of the kernels between two looks at the budget: at 4 000 panels,
 /// 64 rows are about 3 ms.
-const ROWS_PER_CHECK: usize = 64;
+pub(super) const ROWS_PER_CHECK: usize = 64;
 
 impl VlmSystem {
     /// Assembles and factors the system for `lattice` at Mach `mach` (0 ≤ M < 0.9).
@@ -159,29 +183,61 @@ impl VlmSystem {
         mach: f64,
         budget: &Budget,
     ) -> Result<(VlmSystem, PhaseTimes), VlmError> {
+        Self::build_as(lattice, mach, budget, true)
+    }
+
+    /// As [`VlmSystem::build`], solving a mirror-symmetric lattice whole
+    /// rather than as its two halves (`mirror.rs`): the same answer to
+    /// rounding, for the tests and benches that compare the two.
+    pub fn build_whole(
+        lattice: Lattice,
+        mach: f64,
+        budget: &Budget,
+    ) -> Result<(VlmSystem, PhaseTimes), VlmError> {
+        Self::build_as(lattice, mach, budget, false)
+    }
+
+    fn build_as(
+        lattice: Lattice,
+        mach: f64,
+        budget: &Budget,
+        use_mirror: bool,
+    ) -> Result<(VlmSystem, PhaseTimes), VlmError> {
         if !(0.0..0.9).contains(&mach) {
             return Err(VlmError::MachOutOfRange { mach });
         }
         budget.check()?;
+        let threads = budget
+            .threads()
+            .min((lattice.panel_count() / MIN_PANELS_PER_THREAD).max(1));
+        let budget = &budget.clone().with_threads(threads);
         let inv_beta = 1.0 / (1.0 - mach * mach).sqrt();
         let mut times = PhaseTimes::default();
         let clock = Instant::now();
-        let horseshoes = Horseshoes::new(&lattice, inv_beta, CORE_PER_STRIP_WIDTH);
-        let own = horseshoes.component_of_each_panel();
-        let aic = influence_matrix(&lattice, &horseshoes, &own, budget)?;
-        times.assembly_s = clock.elapsed().as_secs_f64();
-
-        let clock = Instant::now();
-        // `aic` holds Aᵀ; its LU solves A·Γ = b by a transposed solve.
-        let lu = Lu::factor_with(aic, budget)?;
-        times.factorization_s = clock.elapsed().as_secs_f64();
-
-        let clock = Instant::now();
+        let mirror = use_mirror.then(|| Mirror::of(&lattice)).flatten();
+        // A mirrored solve reads its rows in its own order of the panels.
+        let horseshoes = match &mirror {
+            Some(m) => Horseshoes::in_order(&lattice, inv_beta, CORE_PER_STRIP_WIDTH, m.order()),
+            None => Horseshoes::new(&lattice, inv_beta, CORE_PER_STRIP_WIDTH),
+        };
+        let own = components(&lattice);
         let rotation_center = lattice.reference.point_m;
         let bodies = BodyLines::new(&lattice.bodies, rotation_center, inv_beta);
-        let mut rhs = unit_right_hand_sides(&lattice, rotation_center, &bodies, budget)?;
-        lu.solve_transposed(&mut rhs);
-        spare_matrix::give_back(lu.factors);
+        let midpoints: Vec<Vec3> = lattice.panels.iter().map(|p| p.force_point()).collect();
+        times.assembly_s = clock.elapsed().as_secs_f64();
+        let setup = Setup {
+            lattice: &lattice,
+            horseshoes: &horseshoes,
+            own: &own,
+            bodies: &bodies,
+            rotation_center,
+            midpoints: &midpoints,
+            budget,
+        };
+        let (rhs, induced) = match mirror {
+            Some(mirror) => mirror.solution(&setup, &mut times)?,
+            None => setup.solution(&mut times)?,
+        };
         let n = lattice.panel_count();
         let units = rhs.ncols();
         let mut gamma = vec![0.0; units * n];
@@ -191,18 +247,14 @@ impl VlmSystem {
         if gamma.iter().any(|g| !g.is_finite()) {
             return Err(VlmError::Singular);
         }
-        times.unit_solves_s = clock.elapsed().as_secs_f64();
-
         let clock = Instant::now();
-        let midpoints: Vec<Vec3> = lattice.panels.iter().map(|p| p.force_point()).collect();
         let bound_vectors: Vec<Vec3> = lattice
             .panels
             .iter()
             .map(|p| p.bound_b - p.bound_a)
             .collect();
-        let induced = induced_at_midpoints(&horseshoes, &own, &midpoints, rhs.as_ref(), budget)?;
         let trefftz = trefftz_matrix(&lattice);
-        times.induced_s = clock.elapsed().as_secs_f64();
+        times.induced_s += clock.elapsed().as_secs_f64();
         Ok((
             VlmSystem {
                 lattice,
@@ -235,6 +287,63 @@ impl VlmSystem {
     }
 }
 
+/// The component of every panel.
+fn components(lattice: &Lattice) -> Vec<usize> {
+    (0..lattice.panel_count())
+        .map(|i| super::rows::component_of(lattice, i))
+        .collect()
+}
+
+/// What both ways of solving a lattice ([`Setup::solution`] and the
+/// mirrored [`Mirror::solution`]) start from.
+pub(super) struct Setup<'a> {
+    pub(super) lattice: &'a Lattice,
+    pub(super) horseshoes: &'a Horseshoes,
+    /// The component of each panel (no core within it).
+    pub(super) own: &'a [usize],
+    pub(super) bodies: &'a BodyLines,
+    pub(super) rotation_center: Vec3,
+    /// The bound-vortex force points, where the induced velocity is wanted.
+    pub(super) midpoints: &'a [Vec3],
+    pub(super) budget: &'a Budget,
+}
+
+impl Setup<'_> {
+    /// The unit circulations (N × units) and their induced velocities at
+    /// the bound midpoints, from the whole influence matrix.
+    fn solution(&self, times: &mut PhaseTimes) -> Result<(Mat<f64>, Vec<Vec3>), VlmError> {
+        let clock = Instant::now();
+        let aic = influence_matrix(self.lattice, self.horseshoes, self.own, self.budget)?;
+        times.assembly_s += clock.elapsed().as_secs_f64();
+
+        let clock = Instant::now();
+        // `aic` holds Aᵀ; its LU solves A·Γ = b by a transposed solve.
+        let lu = Lu::factor_with(aic, self.budget)?;
+        times.factorization_s = clock.elapsed().as_secs_f64();
+
+        let clock = Instant::now();
+        let mut rhs = self.unit_right_hand_sides()?;
+        lu.solve_transposed_on(rhs.as_mut());
+        spare_matrix::give_back(lu.factors);
+        times.unit_solves_s = clock.elapsed().as_secs_f64();
+
+        let clock = Instant::now();
+        let induced = induced_at_midpoints(
+            self.horseshoes,
+            self.own,
+            self.midpoints,
+            rhs.as_ref(),
+            self.budget,
+        )?;
+        times.induced_s = clock.elapsed().as_secs_f64();
+        Ok((rhs, induced))
+    }
+
+    pub(super) fn unit_right_hand_sides(&self) -> Result<Mat<f64>, VlmError> {
+        unit_right_hand_sides(self.lattice, self.rotation_center, self.bodies, self.budget)
+    }
+}
+
 /// Vortex core radius between different surfaces, as a multiple of the
 /// inducing strip's width: AVL's default (VRCOREW = 2, VRCOREC = 0). Within a
 /// surface (and its mirror image) no core is used.
@@ -245,7 +354,7 @@ pub(crate) const CORE_PER_STRIP_WIDTH: f64 = 2.0;
 /// Public so that benches can time the assembly alone.
 pub fn assemble_influence_matrix(lattice: &Lattice) -> Result<DenseMatrix, VlmError> {
     let horseshoes = Horseshoes::new(lattice, 1.0, CORE_PER_STRIP_WIDTH);
-    let own = horseshoes.component_of_each_panel();
+    let own = components(lattice);
     influence_matrix(lattice, &horseshoes, &own, &Budget::unlimited())
 }
 
@@ -261,20 +370,26 @@ fn influence_matrix(
     // contiguous in faer's column-major storage: the system keeps Aᵀ.
     // Every entry is written below, so a spare matrix needs no clearing.
     let mut at = spare_matrix::take(n)?;
-    for (i, p) in panels.iter().enumerate() {
-        if i % ROWS_PER_CHECK == 0 {
-            budget.check()?;
-        }
-        if let Some(strip) = kutta_free(lattice, i) {
-            // AVL's NOWAKE (asetup.f SETUP): this row is Σ_strip Γ = 0.
-            for (j, a) in at.col_mut(i).iter_mut().enumerate() {
-                let k = j.wrapping_sub(strip.first_panel);
-                *a = if k < strip.panel_count { 1.0 } else { 0.0 };
+    let parts = parallel::record_parts(at.as_slice_mut(), n, budget.threads());
+    parallel::run(parts, |(first, columns)| {
+        for (k, column) in columns.chunks_exact_mut(n).enumerate() {
+            let i = first + k;
+            if k % ROWS_PER_CHECK == 0 {
+                budget.check()?;
             }
-            continue;
+            if let Some(strip) = kutta_free(lattice, i) {
+                // AVL's NOWAKE (asetup.f SETUP): this row is Σ_strip Γ = 0.
+                for (j, a) in column.iter_mut().enumerate() {
+                    let k = j.wrapping_sub(strip.first_panel);
+                    *a = if k < strip.panel_count { 1.0 } else { 0.0 };
+                }
+                continue;
+            }
+            let p = &panels[i];
+            horseshoes.normal_wash(p.control_point, p.normal, own[i], column);
         }
-        horseshoes.normal_wash(p.control_point, p.normal, own[i], at.col_mut(i));
-    }
+        Ok(())
+    })?;
     Ok(at)
 }
 
@@ -282,30 +397,38 @@ fn influence_matrix(
 /// the next: a sweep builds one system after another, and a fresh N² matrix
 /// costs its first touch (a page fault and the kernel's clearing per 4 KiB:
 /// at 608 panels about 700 faults, a fifth of the assembly's time).
-mod spare_matrix {
+pub(super) mod spare_matrix {
     use super::{DenseMatrix, RefCell, VlmError};
 
     /// Larger matrices (over about 2 000 panels) are given back to the
     /// allocator: a worker thread keeps at most this much.
     const MAX_BYTES: usize = 32 << 20;
 
+    /// A mirrored lattice factors two matrices at once.
+    const KEPT: usize = 2;
+
     thread_local! {
-        static SPARE: RefCell<Option<DenseMatrix>> = const { RefCell::new(None) };
+        static SPARE: RefCell<Vec<DenseMatrix>> = const { RefCell::new(Vec::new()) };
     }
 
-    /// An `n × n` matrix, with the spare's storage when there is one; its
+    /// An `n × n` matrix, with a spare's storage when there is one; its
     /// entries are unspecified (zero, or what the last system left).
-    pub(super) fn take(n: usize) -> Result<DenseMatrix, VlmError> {
-        match SPARE.with(|s| s.borrow_mut().take()) {
+    pub(in crate::vlm) fn take(n: usize) -> Result<DenseMatrix, VlmError> {
+        match SPARE.with(|s| s.borrow_mut().pop()) {
             Some(m) => m.reshaped(n),
             None => DenseMatrix::zeros(n),
         }
     }
 
-    /// Keeps `m`'s storage for the next [`take`] on this thread.
-    pub(super) fn give_back(m: DenseMatrix) {
+    /// Keeps `m`'s storage for a later [`take`] on this thread.
+    pub(in crate::vlm) fn give_back(m: DenseMatrix) {
         if m.mapped_bytes() <= MAX_BYTES {
-            SPARE.with(|s| *s.borrow_mut() = Some(m));
+            SPARE.with(|s| {
+                let mut spare = s.borrow_mut();
+                if spare.len() < KEPT {
+                    spare.push(m);
+                }
+            });
         }
     }
 }
@@ -319,10 +442,10 @@ fn kutta_free(lattice: &Lattice, i: usize) -> Option<&crate::geometry::mesh::Str
 
 /// LU factors with partial pivoting, computed in place in the matrix itself
 /// (no copies of L and U: at N = 1000 those would be 16 MB of fresh pages).
-/// Single-threaded: the service runs one solve per core.
+/// On the threads a [`Budget`] lends (the service's pool: one per solve).
 #[derive(Debug)]
 pub struct Lu {
-    factors: DenseMatrix,
+    pub(super) factors: DenseMatrix,
     perm: Vec<usize>,
     perm_inverse: Vec<usize>,
 }
@@ -343,7 +466,8 @@ impl Lu {
     /// As [`Lu::factor`], checking `budget` between blocks. Right-looking
     /// and blocked: each panel of [`LU_PANEL`] columns is factored by faer
     /// (pivoting over all rows below), its row swaps are applied to the
-    /// columns on both sides, then `U₁₂ = L₁₁⁻¹A₁₂` and `A₂₂ −= L₂₁U₁₂`.
+    /// columns on both sides, then `U₁₂ = L₁₁⁻¹A₁₂` and `A₂₂ −= L₂₁U₁₂`,
+    /// the columns right of the panel shared out to the budget's threads.
     pub fn factor_with(mut matrix: DenseMatrix, budget: &Budget) -> Result<Lu, VlmError> {
         let n = matrix.nrows();
         // perm[i]: the row of the original matrix now at row i (faer's convention).
@@ -374,42 +498,47 @@ impl Lu {
                 Default::default(),
             );
             let pp = &panel_perm[..rows];
-            if pp.iter().enumerate().any(|(r, &p)| r != p) {
-                // The panel's row swaps, on the columns left and right of it.
-                for j in (0..k).chain(k + width..n) {
-                    let col = &mut matrix.col_mut(j)[k..];
-                    for (m, &p) in moved.iter_mut().zip(pp) {
-                        *m = col[p];
-                    }
-                    col.copy_from_slice(&moved[..rows]);
-                }
+            let swapped = pp.iter().enumerate().any(|(r, &p)| r != p);
+            if swapped {
                 for (m, &p) in moved_rows.iter_mut().zip(pp) {
                     *m = perm[k + p];
                 }
                 perm[k..].copy_from_slice(&moved_rows[..rows]);
             }
-            if k + width < n {
-                let (l11, mut a12, l21, mut a22) = matrix
-                    .as_mut()
-                    .submatrix_mut(k, k, rows, rows)
-                    .split_at_mut(width, width);
-                solve_unit_lower_triangular_in_place(l11.rb(), a12.rb_mut(), Par::Seq);
-                let rest = rows - width;
+            let (left, rest) = matrix.as_mut().split_at_col_mut(k);
+            let (panel, right) = rest.split_at_col_mut(width);
+            if swapped {
+                // The panel's row swaps on the columns left of it; those
+                // right of it are swapped by the part that updates them.
+                swap_rows(left, k, pp, &mut moved);
+            }
+            let (l11, l21) = panel.rb().subrows(k, rows).split_at_row(width);
+            // Each group of the columns right of the panel is swapped,
+            // solved (U₁₂ = L₁₁⁻¹A₁₂) and updated (A₂₂ −= L₂₁U₁₂) by one
+            // thread: the groups need nothing from each other.
+            let groups = parallel::column_parts(right, budget.threads());
+            parallel::run(groups, |(_, mut group)| {
+                if swapped {
+                    swap_rows(group.rb_mut(), k, pp, &mut vec![0.0; rows]);
+                }
+                let (mut a12, mut a22) = group.subrows_mut(k, rows).split_at_row_mut(width);
+                solve_unit_lower_triangular_in_place(l11, a12.rb_mut(), Par::Seq);
                 let mut c = 0;
-                while c < rest {
+                while c < a22.ncols() {
                     budget.check()?;
-                    let w = LU_UPDATE_COLUMNS.min(rest - c);
+                    let w = LU_UPDATE_COLUMNS.min(a22.ncols() - c);
                     matmul(
                         a22.rb_mut().subcols_mut(c, w),
                         Accum::Add,
-                        l21.rb(),
+                        l21,
                         a12.rb().subcols(c, w),
                         -1.0,
                         Par::Seq,
                     );
                     c += w;
                 }
-            }
+                Ok(())
+            })?;
             k += width;
         }
         check_pivots((0..n).map(|i| matrix.as_ref()[(i, i)]))?;
@@ -451,6 +580,13 @@ impl Lu {
 
     /// Solves `Mᵀ·X = B` in place, where `M` is the factored matrix.
     pub fn solve_transposed(&self, rhs: &mut Mat<f64>) {
+        self.solve_transposed_on(rhs.as_mut());
+    }
+
+    /// As [`Lu::solve_transposed`], on a view. (Sharing the right-hand sides
+    /// out to threads was measured slower: each part loses the blocked
+    /// solve's reuse of the factors.)
+    pub fn solve_transposed_on(&self, rhs: faer::MatMut<'_, f64>) {
         let n = self.factors.nrows();
         let scratch =
             solve::solve_transpose_in_place_scratch::<usize, f64>(n, rhs.ncols(), Par::Seq);
@@ -458,14 +594,7 @@ impl Lu {
         // The permutation came out of the factorization, so it is valid.
         let perm = PermRef::new_checked(&self.perm, &self.perm_inverse, n);
         let lu = self.factors.as_ref();
-        solve::solve_transpose_in_place(
-            lu,
-            lu,
-            perm,
-            rhs.as_mut(),
-            Par::Seq,
-            MemStack::new(&mut buffer),
-        );
+        solve::solve_transpose_in_place(lu, lu, perm, rhs, Par::Seq, MemStack::new(&mut buffer));
     }
 
     /// Solves `M·X = B` in place, where `M` is the factored matrix.
@@ -483,6 +612,21 @@ impl Lu {
             Par::Seq,
             MemStack::new(&mut buffer),
         );
+    }
+}
+
+/// Applies a panel's row permutation `pp` (row `k + r` takes row `k + pp[r]`)
+/// to every column of `m`; `moved` is scratch of at least `pp.len()`.
+fn swap_rows(mut m: faer::MatMut<'_, f64>, k: usize, pp: &[usize], moved: &mut [f64]) {
+    for j in 0..m.ncols() {
+        let Some(col) = m.rb_mut().col_mut(j).try_as_col_major_mut() else {
+            unreachable!("the columns of a dense matrix are contiguous")
+        };
+        let col = &mut col.as_slice_mut()[k..];
+        for (m, &p) in moved.iter_mut().zip(pp) {
+            *m = col[p];
+        }
+        col.copy_from_slice(&moved[..pp.len()]);
     }
 }
 
@@ -558,7 +702,7 @@ fn unit_right_hand_sides(
 }
 
 /// Midpoints whose velocity rows go into one matrix product.
-const MIDPOINTS_PER_PRODUCT: usize = 32;
+pub(super) const MIDPOINTS_PER_PRODUCT: usize = 32;
 
 /// Induced velocity at every bound midpoint for every unit solution
 /// (`gamma`: N × units): for a block of midpoints, the rows of velocities
@@ -572,19 +716,46 @@ fn induced_at_midpoints(
 ) -> Result<Vec<Vec3>, VlmError> {
     let n = midpoints.len();
     let units = gamma.ncols();
+    let groups = parallel::ranges(n, budget.threads());
+    let parts = parallel::run(groups, |range| {
+        induced_on(horseshoes, own, midpoints, range, gamma, budget)
+    })?;
     let mut induced = vec![Vec3::zeros(); units * n];
-    let block = MIDPOINTS_PER_PRODUCT.min(n.max(1));
+    for (range, part) in parts {
+        for k in 0..units {
+            induced[k * n + range.start..k * n + range.end]
+                .copy_from_slice(&part[k * range.len()..(k + 1) * range.len()]);
+        }
+    }
+    Ok(induced)
+}
+
+/// [`induced_at_midpoints`] of the midpoints in `range`, laid out as its
+/// answer for those midpoints alone (`units × range.len()`).
+fn induced_on(
+    horseshoes: &Horseshoes,
+    own: &[usize],
+    midpoints: &[Vec3],
+    range: std::ops::Range<usize>,
+    gamma: MatRef<'_, f64>,
+    budget: &Budget,
+) -> Result<(std::ops::Range<usize>, Vec<Vec3>), VlmError> {
+    let n = midpoints.len();
+    let units = gamma.ncols();
+    let len = range.len();
+    let mut induced = vec![Vec3::zeros(); units * len];
+    let block = MIDPOINTS_PER_PRODUCT.min(len.max(1));
     // Column 3b + c: component c of the velocity at midpoint b of the block.
     let mut rows = Mat::<f64>::zeros(n, 3 * block);
     let mut product = Mat::<f64>::zeros(3 * block, units);
     let mut start = 0;
-    while start < n {
+    while start < len {
         if start % ROWS_PER_CHECK < block {
             budget.check()?;
         }
-        let count = block.min(n - start);
+        let count = block.min(len - start);
         for b in 0..count {
-            let i = start + b;
+            let i = range.start + start + b;
             let (uv, w) = rows.as_mut().split_at_col_mut(3 * b + 2);
             let (u, v) = uv.split_at_col_mut(3 * b + 1);
             let (Some(u), Some(v), Some(w)) = (
@@ -611,13 +782,13 @@ fn induced_at_midpoints(
         );
         for k in 0..units {
             for b in 0..count {
-                induced[k * n + start + b] =
+                induced[k * len + start + b] =
                     Vec3::new(out[(3 * b, k)], out[(3 * b + 1, k)], out[(3 * b + 2, k)]);
             }
         }
         start += count;
     }
-    Ok(induced)
+    Ok((range, induced))
 }
 
 /// Normal wash at each strip's centre in the Trefftz plane per unit
