@@ -86,11 +86,18 @@ impl DenseMatrix {
         MatMut::from_column_major_slice_mut(self.as_slice_mut(), n, n)
     }
 
+    /// Whether the storage holds an `n × n` matrix.
+    pub(crate) fn holds(&self, n: usize) -> bool {
+        let needed = n
+            .saturating_mul(n)
+            .saturating_mul(std::mem::size_of::<f64>());
+        self.map.len() - self.offset >= needed && n > 0
+    }
+
     /// The same storage as an `n × n` matrix when it is large enough (its
     /// entries then unspecified), else a fresh one.
     pub(crate) fn reshaped(self, n: usize) -> Result<DenseMatrix, VlmError> {
-        let needed = n * n * std::mem::size_of::<f64>();
-        if self.map.len() - self.offset >= needed && n > 0 {
+        if self.holds(n) {
             Ok(DenseMatrix { n, ..self })
         } else {
             DenseMatrix::zeros(n)

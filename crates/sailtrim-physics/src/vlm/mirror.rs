@@ -534,66 +534,62 @@ mod tests {
                 let (whole, _) =
                     VlmSystem::build_whole(lattice.clone(), mach, &Budget::unlimited())
                         .expect("whole");
-                for threads in [1, 2] {
-                    let budget = Budget::unlimited().with_threads(threads);
-                    let (mirrored, _) =
-                        VlmSystem::build(lattice.clone(), mach, &budget).expect("mirrored");
-                    let case = format!("{name}, M = {mach}, {threads} threads");
-                    let scale = largest(whole.gamma.iter().copied());
-                    let error =
-                        largest(whole.gamma.iter().zip(&mirrored.gamma).map(|(a, b)| a - b));
-                    assert!(
-                        error <= 1e-12 * scale,
-                        "{case}: Γ differs by {error:e} of {scale:e}"
-                    );
-                    let scale = largest(whole.induced.iter().map(|v| v.amax()));
-                    let error = largest(
-                        whole
-                            .induced
-                            .iter()
-                            .zip(&mirrored.induced)
-                            .map(|(a, b)| (a - b).amax()),
-                    );
-                    assert!(
-                        error <= 1e-12 * scale,
-                        "{case}: w differs by {error:e} of {scale:e}"
-                    );
+                let (mirrored, _) = VlmSystem::build(lattice.clone(), mach, &Budget::unlimited())
+                    .expect("mirrored");
+                let case = format!("{name}, M = {mach}");
+                let scale = largest(whole.gamma.iter().copied());
+                let error = largest(whole.gamma.iter().zip(&mirrored.gamma).map(|(a, b)| a - b));
+                assert!(
+                    error <= 1e-12 * scale,
+                    "{case}: Γ differs by {error:e} of {scale:e}"
+                );
+                let scale = largest(whole.induced.iter().map(|v| v.amax()));
+                let error = largest(
+                    whole
+                        .induced
+                        .iter()
+                        .zip(&mirrored.induced)
+                        .map(|(a, b)| (a - b).amax()),
+                );
+                assert!(
+                    error <= 1e-12 * scale,
+                    "{case}: w differs by {error:e} of {scale:e}"
+                );
 
-                    // Sideslip, roll and yaw rates and every control (the
-                    // aileron antisymmetric): the loads and derivatives too.
-                    let condition = Condition {
-                        alpha_rad: 4f64.to_radians(),
-                        beta_rad: 3f64.to_radians(),
-                        roll_rate: 0.02,
-                        pitch_rate: 0.01,
-                        yaw_rate: -0.015,
-                        controls_rad: (0..lattice.controls.len())
-                            .map(|c| (1.0 + c as f64).to_radians())
-                            .collect(),
-                    };
-                    let a = whole.evaluate_with_derivatives(&condition).expect("whole");
-                    let b = mirrored
-                        .evaluate_with_derivatives(&condition)
-                        .expect("mirrored");
-                    let (ca, cb) = (a.coefficients(), b.coefficients());
-                    for (what, x, y) in [
-                        ("CL", ca.cl, cb.cl),
-                        ("CD", ca.cd, cb.cd),
-                        ("CY", ca.cy, cb.cy),
-                        ("Cl", ca.roll, cb.roll),
-                        ("Cm", ca.pitch, cb.pitch),
-                        ("Cn", ca.yaw, cb.yaw),
-                    ] {
-                        assert!(
-                            (x - y).abs() <= 1e-12 * (1.0 + x.abs()),
-                            "{case}: {what} {x} vs {y}"
-                        );
-                    }
+                // Sideslip, roll and yaw rates and every control (the
+                // aileron antisymmetric): the loads and derivatives too.
+                let condition = Condition {
+                    alpha_rad: 4f64.to_radians(),
+                    beta_rad: 3f64.to_radians(),
+                    roll_rate: 0.02,
+                    pitch_rate: 0.01,
+                    yaw_rate: -0.015,
+                    controls_rad: (0..lattice.controls.len())
+                        .map(|c| (1.0 + c as f64).to_radians())
+                        .collect(),
+                };
+                let a = whole.evaluate_with_derivatives(&condition).expect("whole");
+                let b = mirrored
+                    .evaluate_with_derivatives(&condition)
+                    .expect("mirrored");
+                let (ca, cb) = (a.coefficients(), b.coefficients());
+                for (what, x, y) in [
+                    ("CL", ca.cl, cb.cl),
+                    ("CD", ca.cd, cb.cd),
+                    ("CY", ca.cy, cb.cy),
+                    ("Cl", ca.roll, cb.roll),
+                    ("Cm", ca.pitch, cb.pitch),
+                    ("Cn", ca.yaw, cb.yaw),
+                ] {
                     assert!(
-                        ca.roll.abs() > 1e-4 && ca.yaw.abs() > 1e-5,
-                        "{case}: the onset is asymmetric"
+                        (x - y).abs() <= 1e-12 * (1.0 + x.abs()),
+                        "{case}: {what} {x} vs {y}"
                     );
                 }
+                assert!(
+                    ca.roll.abs() > 1e-4 && ca.yaw.abs() > 1e-5,
+                    "{case}: the onset is asymmetric"
+                );
             }
         }
     }

@@ -4,10 +4,11 @@
 //! sharing machinery; the first part always runs on the calling thread, so
 //! one thread (the service's pool, a sweep's workers) spawns nothing.
 //!
-//! Every part computes exactly what the sequential build computes for its
-//! rows or columns, in the same order, so the answer does not depend on the
-//! number of threads (`a_build_on_several_threads_gives_the_sequential_answer`
-//! checks it bit for bit).
+//! Every part computes what the sequential build computes for its rows or
+//! columns, in the same order; only faer's choice of product kernel, which
+//! follows a block's shape, can change the last bits, so the answer does not
+//! depend on the number of threads beyond rounding
+//! (`system.rs`: `a_build_on_several_threads_gives_the_sequential_answer`).
 
 use std::ops::Range;
 

@@ -401,7 +401,7 @@ pub(super) mod spare_matrix {
     use super::{DenseMatrix, RefCell, VlmError};
 
     /// Larger matrices (over about 2 000 panels) are given back to the
-    /// allocator: a worker thread keeps at most this much.
+    /// allocator: a worker thread keeps at most [`KEPT`] of this much.
     const MAX_BYTES: usize = 32 << 20;
 
     /// A mirrored lattice factors two matrices at once.
@@ -411,22 +411,35 @@ pub(super) mod spare_matrix {
         static SPARE: RefCell<Vec<DenseMatrix>> = const { RefCell::new(Vec::new()) };
     }
 
-    /// An `n × n` matrix, with a spare's storage when there is one; its
-    /// entries are unspecified (zero, or what the last system left).
+    /// An `n × n` matrix, on the smallest spare's storage that holds it
+    /// when there is one; its entries are unspecified (zero, or what the
+    /// last system left).
     pub(in crate::vlm) fn take(n: usize) -> Result<DenseMatrix, VlmError> {
-        match SPARE.with(|s| s.borrow_mut().pop()) {
+        let fitting = SPARE.with(|s| {
+            let mut spare = s.borrow_mut();
+            let best = (0..spare.len())
+                .filter(|&k| spare[k].holds(n))
+                .min_by_key(|&k| spare[k].mapped_bytes())?;
+            Some(spare.swap_remove(best))
+        });
+        match fitting {
             Some(m) => m.reshaped(n),
             None => DenseMatrix::zeros(n),
         }
     }
 
-    /// Keeps `m`'s storage for a later [`take`] on this thread.
+    /// Keeps `m`'s storage for a later [`take`] on this thread (the
+    /// [`KEPT`] largest).
     pub(in crate::vlm) fn give_back(m: DenseMatrix) {
         if m.mapped_bytes() <= MAX_BYTES {
             SPARE.with(|s| {
                 let mut spare = s.borrow_mut();
-                if spare.len() < KEPT {
-                    spare.push(m);
+                spare.push(m);
+                if spare.len() > KEPT
+                    && let Some(smallest) =
+                        (0..spare.len()).min_by_key(|&k| spare[k].mapped_bytes())
+                {
+                    spare.swap_remove(smallest);
                 }
             });
         }
@@ -876,6 +889,54 @@ mod tests {
                     (&x - &y).norm_max() < 1e-12 * y.norm_max(),
                     "n = {n}: blocked and faer's LU differ by {}",
                     (&x - &y).norm_max()
+                );
+            }
+        }
+    }
+
+    /// Largest |a − b| over largest |a|.
+    fn relative_difference(a: impl Iterator<Item = (f64, f64)>) -> f64 {
+        let (mut d, mut m) = (0.0f64, 0.0f64);
+        for (x, y) in a {
+            d = d.max((x - y).abs());
+            m = m.max(x.abs());
+        }
+        d / m
+    }
+
+    #[test]
+    fn a_build_on_several_threads_gives_the_sequential_answer() {
+        use crate::geometry::GeometryLimits;
+        use crate::reference::rectangular_plate;
+        // Over 1 024 panels, so that the build does share its work: a plate
+        // solved as mirror halves (an odd count: the plane cuts the middle
+        // strip), and one whose tip twist breaks the mirror (solved whole).
+        let mirrored = rectangular_plate(65, 16);
+        let mut whole = rectangular_plate(64, 16);
+        whole.surfaces[0].sections[1].twist_rad = 0.01;
+        for (name, g) in [("mirrored", mirrored), ("whole", whole)] {
+            let lattice = Lattice::new(&g, &GeometryLimits::default()).expect("lattice");
+            assert!(lattice.panel_count() >= 2 * MIN_PANELS_PER_THREAD);
+            let build = |threads| {
+                let budget = Budget::unlimited().with_threads(threads);
+                VlmSystem::build(lattice.clone(), 0.3, &budget)
+                    .expect("regular")
+                    .0
+            };
+            let one = build(1);
+            for threads in [2, 3] {
+                let many = build(threads);
+                let dg =
+                    relative_difference(one.gamma.iter().copied().zip(many.gamma.iter().copied()));
+                let dw = relative_difference(
+                    one.induced
+                        .iter()
+                        .zip(&many.induced)
+                        .flat_map(|(a, b)| (0..3).map(move |c| (a[c], b[c]))),
+                );
+                assert!(
+                    dg <= 1e-13 && dw <= 1e-13,
+                    "{name}, {threads} threads: Γ {dg:e}, w {dw:e}"
                 );
             }
         }
