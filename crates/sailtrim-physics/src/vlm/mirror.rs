@@ -24,13 +24,13 @@
 
 use std::time::Instant;
 
-use faer::linalg::matmul::matmul;
-use faer::reborrow::ReborrowMut;
-use faer::{Accum, Mat, MatRef, Par};
+use faer::{Mat, MatRef};
 
 use super::VlmError;
 use super::parallel;
-use super::system::{Lu, MIDPOINTS_PER_PRODUCT, PhaseTimes, ROWS_PER_CHECK, Setup, spare_matrix};
+use super::system::{
+    Lu, MidpointProduct, PhaseTimes, ROWS_PER_CHECK, Setup, midpoint_blocks, spare_matrix,
+};
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 
@@ -377,21 +377,12 @@ impl Mirror {
         let n = self.image.len();
         let units = xs.ncols();
         let len = rows.len();
-        let block = MIDPOINTS_PER_PRODUCT.min(len.max(1));
         let mut out = vec![[Vec3::zeros(); 2]; units * len];
         let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        // Column 3b + c: component c of the velocity at midpoint b of the
-        // block, folded onto each half's unknowns.
-        let mut folded_s = Mat::<f64>::zeros(xs.nrows(), 3 * block);
-        let mut folded_a = Mat::<f64>::zeros(xa.nrows(), 3 * block);
-        let mut product_s = Mat::<f64>::zeros(3 * block, units);
-        let mut product_a = Mat::<f64>::zeros(3 * block, units);
-        let mut start = 0;
-        while start < len {
-            if start % ROWS_PER_CHECK < block {
-                setup.budget.check()?;
-            }
-            let count = block.min(len - start);
+        // Each midpoint's rows folded onto each half's unknowns.
+        let mut sym = MidpointProduct::new(xs.nrows(), len, units);
+        let mut anti = MidpointProduct::new(xa.nrows(), len, units);
+        midpoint_blocks(len, setup.budget, |start, count| {
             for b in 0..count {
                 let i = rows[start + b];
                 setup.horseshoes.velocities(
@@ -399,39 +390,22 @@ impl Mirror {
                     setup.own[i],
                     [&mut u, &mut v, &mut w],
                 );
-                for (c, full) in [&u, &v, &w].into_iter().enumerate() {
-                    let (Some(s), Some(a)) = (
-                        folded_s.col_mut(3 * b + c).try_as_col_major_mut(),
-                        folded_a.col_mut(3 * b + c).try_as_col_major_mut(),
-                    ) else {
-                        unreachable!("the columns of an owned matrix are contiguous")
-                    };
-                    self.fold(full, Some(s.as_slice_mut()), Some(a.as_slice_mut()));
+                for ((full, s), a) in [&u, &v, &w]
+                    .into_iter()
+                    .zip(sym.columns(b))
+                    .zip(anti.columns(b))
+                {
+                    self.fold(full, Some(s), Some(a));
                 }
             }
-            for (product, folded, x) in [
-                (&mut product_s, &folded_s, xs),
-                (&mut product_a, &folded_a, xa),
-            ] {
-                matmul(
-                    product.as_mut().subrows_mut(0, 3 * count).rb_mut(),
-                    Accum::Replace,
-                    folded.as_ref().subcols(0, 3 * count).transpose(),
-                    x,
-                    1.0,
-                    Par::Seq,
-                );
-            }
+            sym.multiply(count, xs);
+            anti.multiply(count, xa);
             for k in 0..units {
                 for b in 0..count {
-                    let at = |p: &Mat<f64>| {
-                        Vec3::new(p[(3 * b, k)], p[(3 * b + 1, k)], p[(3 * b + 2, k)])
-                    };
-                    out[k * len + start + b] = [at(&product_s), at(&product_a)];
+                    out[k * len + start + b] = [sym.velocity(b, k), anti.velocity(b, k)];
                 }
             }
-            start += count;
-        }
+        })?;
         Ok((rows, out))
     }
 

@@ -715,7 +715,7 @@ fn unit_right_hand_sides(
 }
 
 /// Midpoints whose velocity rows go into one matrix product.
-pub(super) const MIDPOINTS_PER_PRODUCT: usize = 32;
+const MIDPOINTS_PER_PRODUCT: usize = 32;
 
 /// Induced velocity at every bound midpoint for every unit solution
 /// (`gamma`: N × units): for a block of midpoints, the rows of velocities
@@ -753,55 +753,96 @@ fn induced_on(
     gamma: MatRef<'_, f64>,
     budget: &Budget,
 ) -> Result<(std::ops::Range<usize>, Vec<Vec3>), VlmError> {
-    let n = midpoints.len();
     let units = gamma.ncols();
     let len = range.len();
     let mut induced = vec![Vec3::zeros(); units * len];
-    let block = MIDPOINTS_PER_PRODUCT.min(len.max(1));
-    // Column 3b + c: component c of the velocity at midpoint b of the block.
-    let mut rows = Mat::<f64>::zeros(n, 3 * block);
-    let mut product = Mat::<f64>::zeros(3 * block, units);
-    let mut start = 0;
-    while start < len {
-        if start % ROWS_PER_CHECK < block {
-            budget.check()?;
-        }
-        let count = block.min(len - start);
+    let mut product = MidpointProduct::new(midpoints.len(), len, units);
+    midpoint_blocks(len, budget, |start, count| {
         for b in 0..count {
             let i = range.start + start + b;
-            let (uv, w) = rows.as_mut().split_at_col_mut(3 * b + 2);
-            let (u, v) = uv.split_at_col_mut(3 * b + 1);
-            let (Some(u), Some(v), Some(w)) = (
-                u.col_mut(3 * b).try_as_col_major_mut(),
-                v.col_mut(0).try_as_col_major_mut(),
-                w.col_mut(0).try_as_col_major_mut(),
-            ) else {
-                unreachable!("the columns of an owned matrix are contiguous")
-            };
-            horseshoes.velocities(
-                midpoints[i],
-                own[i],
-                [u.as_slice_mut(), v.as_slice_mut(), w.as_slice_mut()],
-            );
+            horseshoes.velocities(midpoints[i], own[i], product.columns(b));
         }
-        let mut out = product.as_mut().subrows_mut(0, 3 * count);
+        product.multiply(count, gamma);
+        for k in 0..units {
+            for b in 0..count {
+                induced[k * len + start + b] = product.velocity(b, k);
+            }
+        }
+    })?;
+    Ok((range, induced))
+}
+
+/// Runs `block(start, count)` over `0..len` in blocks of
+/// [`MIDPOINTS_PER_PRODUCT`] midpoints, looking at the budget every
+/// [`ROWS_PER_CHECK`] or so.
+pub(super) fn midpoint_blocks(
+    len: usize,
+    budget: &Budget,
+    mut block: impl FnMut(usize, usize),
+) -> Result<(), VlmError> {
+    let size = MIDPOINTS_PER_PRODUCT.min(len.max(1));
+    let mut start = 0;
+    while start < len {
+        if start % ROWS_PER_CHECK < size {
+            budget.check()?;
+        }
+        let count = size.min(len - start);
+        block(start, count);
+        start += count;
+    }
+    Ok(())
+}
+
+/// The velocity rows of a block of midpoints (column 3b + c: component c at
+/// midpoint b, one row per unknown) and their product with the unit
+/// circulations, so that a block's velocities are one matrix product.
+pub(super) struct MidpointProduct {
+    rows: Mat<f64>,
+    product: Mat<f64>,
+}
+
+impl MidpointProduct {
+    /// For `unknowns` circulations, blocks of up to `len` midpoints and `units` solutions.
+    pub(super) fn new(unknowns: usize, len: usize, units: usize) -> MidpointProduct {
+        let block = MIDPOINTS_PER_PRODUCT.min(len.max(1));
+        MidpointProduct {
+            rows: Mat::zeros(unknowns, 3 * block),
+            product: Mat::zeros(3 * block, units),
+        }
+    }
+
+    /// The (u, v, w) rows of midpoint `b` of the block, to be written.
+    pub(super) fn columns(&mut self, b: usize) -> [&mut [f64]; 3] {
+        let (uv, w) = self.rows.as_mut().split_at_col_mut(3 * b + 2);
+        let (u, v) = uv.split_at_col_mut(3 * b + 1);
+        let (Some(u), Some(v), Some(w)) = (
+            u.col_mut(3 * b).try_as_col_major_mut(),
+            v.col_mut(0).try_as_col_major_mut(),
+            w.col_mut(0).try_as_col_major_mut(),
+        ) else {
+            unreachable!("the columns of an owned matrix are contiguous")
+        };
+        [u.as_slice_mut(), v.as_slice_mut(), w.as_slice_mut()]
+    }
+
+    /// The velocities of the block's first `count` midpoints for the unit
+    /// circulations `x` (unknowns × units).
+    pub(super) fn multiply(&mut self, count: usize, x: MatRef<'_, f64>) {
         matmul(
-            out.rb_mut(),
+            self.product.as_mut().subrows_mut(0, 3 * count),
             Accum::Replace,
-            rows.as_ref().subcols(0, 3 * count).transpose(),
-            gamma,
+            self.rows.as_ref().subcols(0, 3 * count).transpose(),
+            x,
             1.0,
             Par::Seq,
         );
-        for k in 0..units {
-            for b in 0..count {
-                induced[k * len + start + b] =
-                    Vec3::new(out[(3 * b, k)], out[(3 * b + 1, k)], out[(3 * b + 2, k)]);
-            }
-        }
-        start += count;
     }
-    Ok((range, induced))
+
+    /// The velocity at midpoint `b` of the last product for solution `k`.
+    pub(super) fn velocity(&self, b: usize, k: usize) -> Vec3 {
+        let p = &self.product;
+        Vec3::new(p[(3 * b, k)], p[(3 * b + 1, k)], p[(3 * b + 2, k)])
+    }
 }
 
 /// Normal wash at each strip's centre in the Trefftz plane per unit
