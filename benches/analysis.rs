@@ -22,6 +22,9 @@ use sailtrim::run;
 use sailtrim::sweep::{SweepSettings, run_collect};
 use sailtrim::wire::convert::AnalysisLimits;
 use sailtrim::wire::response::AnalysisResponse;
+// The physics alone, after the factorization: below the service's pipeline
+// on purpose, to time the equilibrium without the lattice's build.
+use sailtrim_physics::Budget;
 use sailtrim_physics::analysis::analyze;
 
 fn benches(c: &mut Criterion) {
@@ -31,31 +34,58 @@ fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("reference_design");
     group.sample_size(30);
     group.bench_function("vlm_only", |b| {
-        b.iter(|| black_box(run::aero(&vlm_request, &limits.geometry, None).expect("solves")))
+        b.iter(|| {
+            black_box(
+                run::aero(&vlm_request, &limits.geometry, &Budget::unlimited()).expect("solves"),
+            )
+        })
     });
     group.bench_function("full_analysis", |b| {
-        b.iter(|| black_box(run::analysis(&analysis_request, &limits, None).expect("converges")))
+        b.iter(|| {
+            black_box(
+                run::analysis(
+                    &analysis_request,
+                    &run::Run::new(&limits, Budget::unlimited()),
+                )
+                .expect("converges"),
+            )
+        })
     });
     let mut with_dynamics = analysis_request.clone();
     with_dynamics.dynamics = true;
     group.bench_function("full_analysis_with_dynamics", |b| {
-        b.iter(|| black_box(run::analysis(&with_dynamics, &limits, None).expect("converges")))
+        b.iter(|| {
+            black_box(
+                run::analysis(&with_dynamics, &run::Run::new(&limits, Budget::unlimited()))
+                    .expect("converges"),
+            )
+        })
     });
     // The same design on a 1.5 mm line of 1.5 g/m (issue 6): one RK4 march per residual.
     let mut with_line = analysis_request.clone();
     with_line.tether.linear_density_kg_m = 0.0015;
     with_line.tether.diameter_m = 0.0015;
     group.bench_function("full_analysis_with_tether_mass_and_drag", |b| {
-        b.iter(|| black_box(run::analysis(&with_line, &limits, None).expect("converges")))
+        b.iter(|| {
+            black_box(
+                run::analysis(&with_line, &run::Run::new(&limits, Budget::unlimited()))
+                    .expect("converges"),
+            )
+        })
     });
-    let converted = analysis_request.to_problem(&limits).expect("valid request");
+    let converted = run::convert(
+        &analysis_request,
+        &run::Run::new(&limits, Budget::unlimited()),
+    )
+    .expect("valid request");
     group.bench_function("equilibrium_after_factorization", |b| {
         b.iter(|| {
             let a = analyze(&converted.problem, &converted.options).expect("converges");
             black_box(AnalysisResponse::from(&a))
         })
     });
-    let converted = with_dynamics.to_problem(&limits).expect("valid request");
+    let converted = run::convert(&with_dynamics, &run::Run::new(&limits, Budget::unlimited()))
+        .expect("valid request");
     group.bench_function("equilibrium_after_factorization_with_dynamics", |b| {
         b.iter(|| {
             let a = analyze(&converted.problem, &converted.options).expect("converges");
@@ -93,7 +123,7 @@ fn sweeps(c: &mut Criterion) {
     let settings = SweepSettings {
         limits: AnalysisLimits::default(),
         point_deadline_s: 60.0,
-        deadline: None,
+        budget: Budget::unlimited(),
         stop: None,
     };
     let along_cl = sweep_request(

@@ -9,7 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use sailtrim_physics::geometry::avl::{AvlError, parse_avl_with};
 
 use crate::reference;
-use crate::run;
+use crate::run::{self, Run};
 use crate::serve::{RequestLimits, ServeArgs};
 use crate::sweep::SweepSettings;
 use crate::wire::diagnostics::{Failure, ProblemType};
@@ -21,6 +21,7 @@ use crate::wire::table;
 use crate::wire::vlm::VlmRequest;
 use crate::wire::wind_csv::wind_from_csv;
 use crate::wire::{InputError, from_json_strict};
+use sailtrim_physics::Budget;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -393,11 +394,10 @@ pub fn run(command: Command) -> Result<String, CliError> {
         Command::Vlm(args) => vlm(args),
         Command::Estimate { file, wind, limits } => {
             let request = analysis_request(file, wind)?;
-            let deadline = deadline(&limits)?;
+            let budget = budget(&limits)?;
             Ok(to_json(&run::estimate(
                 &request,
-                &limits.analysis(),
-                Some(deadline),
+                &Run::new(&limits.analysis(), budget),
             )?))
         }
         Command::Analyze {
@@ -408,28 +408,28 @@ pub fn run(command: Command) -> Result<String, CliError> {
         } => {
             let mut request = analysis_request(file, wind)?;
             request.dynamics |= dynamics;
-            let deadline = deadline(&limits)?;
-            let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
+            let budget = budget(&limits)?;
+            let (response, _) = run::analysis(&request, &Run::new(&limits.analysis(), budget))?;
             Ok(to_json(&response))
         }
         Command::Modes { file, wind, limits } => {
             let mut request = analysis_request(file, wind)?;
             request.dynamics = true;
-            let deadline = deadline(&limits)?;
-            let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
+            let budget = budget(&limits)?;
+            let (response, _) = run::analysis(&request, &Run::new(&limits.analysis(), budget))?;
             Ok(crate::modes::table(&response))
         }
         Command::Simulate(args) => simulate(&args),
     }
 }
 
-/// The deadline of a single command's request, whose lattice may be built
+/// The budget of a single command's request, whose lattice may be built
 /// on every core of the machine (the answer is the same on any number).
-fn deadline(limits: &RequestLimits) -> Result<run::Deadline, CliError> {
+fn budget(limits: &RequestLimits) -> Result<Budget, CliError> {
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     limits
-        .deadline_from_now()
-        .map(|d| run::Deadline { threads, ..d })
+        .budget_from_now()
+        .map(|b| b.with_threads(threads))
         .map_err(|m| InputError::field("--deadline-s", m).into())
 }
 
@@ -455,12 +455,11 @@ fn simulate(args: &SimulateArgs) -> Result<String, CliError> {
         Some(path) => from_json_strict::<SimulateRequest>(&read_text(path)?)?,
         None => reference::simulate_request(),
     };
-    let deadline = deadline(&args.limits)?;
+    let budget = budget(&args.limits)?;
     let r = run::simulate(
         &request,
-        &args.limits.analysis(),
+        &Run::new(&args.limits.analysis(), budget),
         &SimulationLimits::default(),
-        Some(deadline),
     )?;
     let text = match args.format {
         SimulateFormat::Json => to_json(&r),
@@ -520,9 +519,9 @@ fn vlm(args: VlmArgs) -> Result<String, CliError> {
     if args.trailing_leg_forces {
         request.trailing_leg_forces = true;
     }
-    let deadline = deadline(&args.limits)?;
+    let budget = budget(&args.limits)?;
     let limits = args.limits.analysis().geometry;
-    Ok(to_json(&run::aero(&request, &limits, Some(deadline))?))
+    Ok(to_json(&run::aero(&request, &limits, &budget)?))
 }
 
 /// Writes rows in input order as the points finish (out of order).
@@ -592,7 +591,7 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     };
     let plan = request.plan_shard(args.max_points, shard)?;
     let first = plan.points.first().map_or(0, |p| p.index);
-    deadline(&args.limits)?;
+    budget(&args.limits)?;
     let n = plan.points.len();
     let threads = args.threads.unwrap_or_else(cores).max(1);
     let path = args
@@ -638,7 +637,7 @@ fn sweep(args: &SweepArgs) -> Result<(), CliError> {
     let settings = SweepSettings {
         limits: args.limits.analysis(),
         point_deadline_s: args.limits.deadline_s,
-        deadline: None,
+        budget: Budget::unlimited(),
         stop: None,
     };
     crate::sweep::run_collect_with(plan, settings, threads, &|r: SweepResult| {

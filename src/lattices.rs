@@ -22,17 +22,6 @@ pub enum BuildError {
     Vlm(#[from] VlmError),
 }
 
-impl BuildError {
-    /// The build was stopped (deadline or cancellation), not refused: the
-    /// geometry may well be fine with more time.
-    pub fn stopped(&self) -> bool {
-        matches!(
-            self,
-            BuildError::Vlm(VlmError::DeadlineExceeded | VlmError::Cancelled)
-        )
-    }
-}
-
 /// A source of factored lattices.
 pub trait SystemSource {
     /// The lattice of `geometry` at Mach `mach`, its loads with or without
@@ -73,7 +62,7 @@ pub fn build(
     limits: &GeometryLimits,
     budget: &Budget,
 ) -> Result<Arc<VlmSystem>, BuildError> {
-    budget.check()?;
+    budget.check().map_err(VlmError::from)?;
     let lattice = Lattice::new(geometry, limits)?;
     let system = VlmSystem::new_with(lattice, mach, budget)?;
     Ok(Arc::new(
@@ -151,7 +140,7 @@ impl SystemSource for LatticeCache {
             .clone();
         // A build stopped by one point's budget says nothing about the
         // geometry: forget it, so that the next point builds it again.
-        if result.as_ref().is_err_and(BuildError::stopped)
+        if matches!(result, Err(BuildError::Vlm(VlmError::Stopped(_))))
             && let Ok(mut entries) = self.entries.lock()
         {
             entries.retain(|(_, c)| !Arc::ptr_eq(c, &cell));
@@ -221,7 +210,9 @@ mod tests {
         let stopped = cache.system(&wing(8.0), 0.0, false, &limits, &spent);
         assert_eq!(
             stopped.err(),
-            Some(BuildError::Vlm(VlmError::DeadlineExceeded))
+            Some(BuildError::Vlm(VlmError::Stopped(
+                sailtrim_physics::Stopped::DeadlineExceeded
+            )))
         );
         assert_eq!(cache.len(), 0, "the stopped build was forgotten");
         let built = cache.system(&wing(8.0), 0.0, false, &limits, &Budget::unlimited());
@@ -234,7 +225,12 @@ mod tests {
             &limits,
             &Budget::unlimited().cancelled_by(flag),
         );
-        assert_eq!(cancelled.err(), Some(BuildError::Vlm(VlmError::Cancelled)));
+        assert_eq!(
+            cancelled.err(),
+            Some(BuildError::Vlm(VlmError::Stopped(
+                sailtrim_physics::Stopped::Cancelled
+            )))
+        );
         assert_eq!(cache.len(), 1);
     }
 }

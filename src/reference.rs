@@ -177,9 +177,12 @@ mod tests {
     /// it: converted, it is the same problem, and analysed, the same answer.
     #[test]
     fn the_example_request_converts_to_the_physics_reference_problem() {
-        let converted = analysis_request()
-            .to_problem(&AnalysisLimits::default())
-            .expect("valid");
+        let limits = AnalysisLimits::default();
+        let converted = crate::run::convert(
+            &analysis_request(),
+            &crate::run::Run::new(&limits, sailtrim_physics::Budget::unlimited()),
+        )
+        .expect("valid");
         let ours = &converted.problem;
         let theirs = design::problem(Mode::LiftCoefficient(design::CONTROL_CL)).expect("builds");
         assert_eq!(ours.sail, theirs.sail);

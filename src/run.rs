@@ -4,14 +4,14 @@
 //! comes back in the one vocabulary of [`Failure`], so the same input gets
 //! the same class of answer from every endpoint and command.
 
-use std::time::Instant;
-
+use sailtrim_physics::Stopped;
 use sailtrim_physics::analysis::{self, Analysis};
 use sailtrim_physics::atmosphere::{GravityModel, us76};
+use sailtrim_physics::equilibrium::State;
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::vlm::{self, Budget, VlmError, VlmSystem};
 
-use crate::lattices::BuildEach;
+use crate::lattices::{BuildEach, SystemSource};
 
 use crate::wire::InputError;
 use sailtrim_physics::dynamics::{Dynamics, DynamicsError};
@@ -26,46 +26,66 @@ use crate::wire::request::AnalysisRequest;
 use crate::wire::response::AnalysisResponse;
 use crate::wire::vlm::{VlmRequest, VlmResponse, vlm_error};
 
-/// When the work must stop, the deadline's length for the message, and the
-/// threads the lattice's build may use: the command line lends one request
-/// the machine's cores, the service's pool one core per request.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Deadline {
-    pub at: Instant,
-    pub seconds: f64,
-    pub threads: usize,
+/// How one request runs: the limits it is checked against, its one
+/// [`Budget`] (deadline, cancellation, threads) that every phase checks,
+/// where its factored lattice comes from, and the neighbouring state a
+/// sweep starts from.
+pub struct Run<'a> {
+    pub limits: &'a AnalysisLimits,
+    pub budget: Budget,
+    /// Each request meshes and factors its own lattice ([`BuildEach`]);
+    /// a sweep shares one per geometry.
+    pub systems: &'a dyn SystemSource,
+    /// The solve starts from here when given (the previous point of a sweep).
+    pub previous: Option<&'a State>,
+    /// Add the chapter-3 closed forms to the analysis.
+    pub closed_form: bool,
 }
 
-/// The lattice's build stops at the deadline too: at the service's panel
-/// cap the kernels and the LU take seconds.
-fn budget(deadline: Option<Deadline>) -> Budget {
-    deadline.map_or_else(Budget::unlimited, |d| {
-        Budget::until(d.at).with_threads(d.threads)
-    })
-}
-
-/// Validates and converts `request`, building its lattice within `deadline`.
-fn convert(
-    request: &AnalysisRequest,
-    limits: &AnalysisLimits,
-    deadline: Option<Deadline>,
-) -> Result<Converted, Failure> {
-    request
-        .to_problem_with(limits, &BuildEach, &budget(deadline))
-        .map_err(|e| Failure::conversion(e, deadline.map(|d| d.seconds)))
-}
-
-fn past(deadline: Option<Deadline>) -> Result<(), Failure> {
-    match deadline {
-        Some(d) if Instant::now() >= d.at => Err(Failure::deadline(Some(d.seconds))),
-        _ => Ok(()),
+impl<'a> Run<'a> {
+    /// A request of its own: its lattice built for it, a cold start.
+    pub fn new(limits: &'a AnalysisLimits, budget: Budget) -> Run<'a> {
+        Run {
+            limits,
+            budget,
+            systems: &BuildEach,
+            previous: None,
+            closed_form: false,
+        }
     }
+
+    /// The answer once the budget is spent: a deadline (cancellation is
+    /// reported alike: nobody waits for the answer any more).
+    fn stopped(&self, _: Stopped) -> Failure {
+        Failure::deadline(self.budget.allowed_s())
+    }
+}
+
+/// Validates and converts `request`, building its lattice within the budget,
+/// and hands the budget to every later phase: the one conversion of an
+/// analysis request (the benchmarks and the reference's test use it too).
+pub fn convert(request: &AnalysisRequest, run: &Run) -> Result<Converted, Failure> {
+    run.budget.check().map_err(|s| run.stopped(s))?;
+    let mut converted = request
+        .to_problem_with(run.limits, run.systems, &run.budget)
+        .map_err(|e| Failure::conversion(e, run.budget.allowed_s()))?;
+    // The one place the budget enters the physics' options.
+    converted.options.solver.budget = run.budget.clone();
+    converted.options.closed_form |= run.closed_form;
+    Ok(converted)
+}
+
+/// The physics' analysis of a converted request: the one caller of
+/// `analyze*` in the service.
+fn solve(request: &AnalysisRequest, converted: &Converted, run: &Run) -> Result<Analysis, Failure> {
+    analysis::analyze_from(&converted.problem, &converted.options, run.previous)
+        .map_err(|e| Failure::analysis(e, request, run.budget.allowed_s()))
 }
 
 /// `body` if every number in it is one; otherwise the bug is logged and
 /// answered as an internal error (the input that caused it must be refused
 /// earlier).
-fn checked<T: serde::Serialize>(body: T) -> Result<T, Failure> {
+pub fn checked<T: serde::Serialize>(body: T) -> Result<T, Failure> {
     match first_non_finite(&body) {
         None => Ok(body),
         Some(path) => {
@@ -78,32 +98,26 @@ fn checked<T: serde::Serialize>(body: T) -> Result<T, Failure> {
     }
 }
 
-/// The full analysis of `request`, and the physics' own result.
+/// The full analysis of `request`, and the physics' own result: the one
+/// path of every analysis (handlers, the command line, sweep points,
+/// simulate).
 pub fn analysis(
     request: &AnalysisRequest,
-    limits: &AnalysisLimits,
-    deadline: Option<Deadline>,
+    run: &Run,
 ) -> Result<(AnalysisResponse, Analysis), Failure> {
-    let mut converted = convert(request, limits, deadline)?;
-    past(deadline)?;
-    converted.options.solver.deadline = deadline.map(|d| d.at);
-    let a = analysis::analyze(&converted.problem, &converted.options)
-        .map_err(|e| Failure::analysis(e, request, deadline.map(|d| d.seconds)))?;
-    let mut response = checked(AnalysisResponse::from(&a))?;
+    let converted = convert(request, run)?;
+    let a = solve(request, &converted, run)?;
+    let mut response = AnalysisResponse::from(&a);
     response.warnings = converted.warnings;
-    Ok((response, a))
+    Ok((checked(response)?, a))
 }
 
 /// The chapter-3 closed forms of `request` (validated as for an analysis).
-pub fn estimate(
-    request: &AnalysisRequest,
-    limits: &AnalysisLimits,
-    deadline: Option<Deadline>,
-) -> Result<EstimateResponse, Failure> {
-    let converted = convert(request, limits, deadline)?;
-    past(deadline)?;
+pub fn estimate(request: &AnalysisRequest, run: &Run) -> Result<EstimateResponse, Failure> {
+    let converted = convert(request, run)?;
+    run.budget.check().map_err(|s| run.stopped(s))?;
     let e = analysis::estimate(&converted.problem)
-        .map_err(|e| Failure::analysis(e, request, deadline.map(|d| d.seconds)))?;
+        .map_err(|e| Failure::analysis(e, request, run.budget.allowed_s()))?;
     checked(EstimateResponse::from(&e))
 }
 
@@ -111,23 +125,23 @@ pub fn estimate(
 pub fn aero(
     request: &VlmRequest,
     limits: &GeometryLimits,
-    deadline: Option<Deadline>,
+    budget: &Budget,
 ) -> Result<VlmResponse, Failure> {
+    let stopped = |_| Failure::deadline(budget.allowed_s());
+    budget.check().map_err(stopped)?;
     let p = request.to_problem(limits)?;
-    past(deadline)?;
-    let system = VlmSystem::new_with(p.lattice, p.mach, &budget(deadline))
+    budget.check().map_err(stopped)?;
+    let system = VlmSystem::new_with(p.lattice, p.mach, budget)
         .map(|s| s.with_trailing_leg_forces(request.trailing_leg_forces))
         .map_err(|e| match e {
-            VlmError::DeadlineExceeded | VlmError::Cancelled => {
-                Failure::deadline(deadline.map(|d| d.seconds))
-            }
+            VlmError::Stopped(s) => stopped(s),
             VlmError::MachOutOfRange { mach } => Failure::from(InputError::field(
                 "/condition/mach",
                 format!("must be within [0, 0.9), got {mach}"),
             )),
             other => InputError::field("/geometry", other.to_string()).into(),
         })?;
-    past(deadline)?;
+    budget.check().map_err(stopped)?;
     let a = vlm::analyze(&system, &p.condition, p.trim)
         .map_err(|e| Failure::from(vlm_error(&e, p.trim.is_some())))?;
     checked(VlmResponse::new(&system, &a, request, p.warnings))
@@ -150,32 +164,22 @@ fn under(prefix: &str, mut f: Failure) -> Failure {
     f
 }
 
-/// The nonlinear simulation of `request`: its analysis (with the modes),
-/// then the motion from the trim plus the perturbation, under the gust.
-/// Simulation inputs are checked before the solve; the deadline applies to
-/// the solve and to the integration (checked every 100 steps).
+/// The nonlinear simulation of `request`: its analysis (with the modes,
+/// through the same [`convert`] and [`solve`] as every analysis, so its
+/// lattice's build stops at the deadline too), then the motion from the
+/// trim plus the perturbation, under the gust, within the same budget
+/// (checked every 100 steps).
 pub fn simulate(
     request: &SimulateRequest,
-    limits: &AnalysisLimits,
+    run: &Run,
     simulation: &SimulationLimits,
-    deadline: Option<Deadline>,
 ) -> Result<SimulateResponse, Failure> {
     let mut input = request.to_input(simulation)?;
     let mut analysis_request = request.analysis.clone();
     analysis_request.dynamics = true;
-    let mut converted = analysis_request
-        .to_problem(limits)
-        .map_err(|e| under("/analysis", e.into()))?;
-    past(deadline)?;
-    converted.options.solver.deadline = deadline.map(|d| d.at);
-    let seconds = deadline.map(|d| d.seconds);
-    let a = analysis::analyze(&converted.problem, &converted.options).map_err(|e| {
-        under(
-            "/analysis",
-            Failure::analysis(e, &analysis_request, seconds),
-        )
-    })?;
-    past(deadline)?;
+    let converted = convert(&analysis_request, run).map_err(|e| under("/analysis", e))?;
+    let a = solve(&analysis_request, &converted, run).map_err(|e| under("/analysis", e))?;
+    run.budget.check().map_err(|s| run.stopped(s))?;
     // A search solved the problem at the setting it found.
     let mut problem = converted.problem;
     if let Some(o) = &a.optimum {
@@ -190,9 +194,9 @@ pub fn simulate(
     )
     .map_err(|e| Failure::new(ProblemType::Internal, e.to_string()))?;
     dynamics::check_states(&input, model.state_names())?;
-    input.deadline = deadline.map(|d| d.at);
+    input.budget = run.budget.clone();
     let trajectory = model.simulate(&input).map_err(|e| match e {
-        DynamicsError::DeadlineExceeded { .. } => Failure::deadline(seconds),
+        DynamicsError::Stopped { reason, .. } => run.stopped(reason),
         other => dynamics::simulation_error(other).into(),
     })?;
     let analysis = checked(AnalysisResponse::from(&a))?;

@@ -69,18 +69,16 @@ impl RequestLimits {
         }
     }
 
-    /// The deadline of a request that starts now; `None` (and a message) when
-    /// the setting is not a positive number of seconds.
-    pub fn deadline_from_now(&self) -> Result<crate::run::Deadline, String> {
+    /// The budget of a request that starts now; a message when the setting
+    /// is not a positive number of seconds.
+    pub fn budget_from_now(&self) -> Result<sailtrim_physics::Budget, String> {
         let s = self.deadline_s;
         if !(s.is_finite() && s > 0.0 && s < 1e9) {
             return Err(format!("must be a positive number of seconds, got {s}"));
         }
-        Ok(crate::run::Deadline {
-            at: std::time::Instant::now() + std::time::Duration::from_secs_f64(s),
-            seconds: s,
-            threads: 1,
-        })
+        Ok(sailtrim_physics::Budget::within(
+            std::time::Duration::from_secs_f64(s),
+        ))
     }
 }
 

@@ -105,7 +105,7 @@ pub fn run(study: &StudyFile, path: &Path, threads: usize) -> Result<StudyOutput
     let settings = SweepSettings {
         limits: AnalysisLimits::default(),
         point_deadline_s: 60.0,
-        deadline: None,
+        budget: sailtrim_physics::Budget::unlimited(),
         stop: None,
     };
     let results = run_collect(plan, settings, threads, &|_| {});

@@ -14,13 +14,14 @@ use std::ops::Range;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
-use sailtrim_physics::analysis::{Analysis, analyze_from};
+use sailtrim_physics::analysis::Analysis;
 use sailtrim_physics::equilibrium::State;
 use sailtrim_physics::vlm::Budget;
 
 use crate::lattices::LatticeCache;
+use crate::run::{self, Run};
 use crate::wire::convert::AnalysisLimits;
 use crate::wire::diagnostics::{Failure, ProblemType};
 use crate::wire::response::{AnalysisResponse, closed_form};
@@ -32,8 +33,9 @@ pub struct SweepSettings {
     pub limits: AnalysisLimits,
     /// Longest one point may take, s.
     pub point_deadline_s: f64,
-    /// Points not started by then are reported as past the deadline.
-    pub deadline: Option<Instant>,
+    /// The whole sweep's budget: points not started once it is spent are
+    /// reported as past the deadline, and no point runs past its end.
+    pub budget: Budget,
     /// Once set (the service is shutting down), points not started are
     /// reported as refused, so that a long sweep does not hold up the drain.
     pub stop: Option<Arc<AtomicBool>>,
@@ -146,7 +148,14 @@ impl SweepJob {
         true
     }
 
-    fn entry(&self, i: usize, outcome: Result<Analysis, Failure>) -> SweepResult {
+    /// The sweep's entry for point `i`. Every entry passes the same
+    /// non-finite guard as a single answer: a number that is not one makes
+    /// the point a failure, never a `null`.
+    fn entry(
+        &self,
+        i: usize,
+        outcome: Result<(AnalysisResponse, Analysis), Failure>,
+    ) -> SweepResult {
         let point = &self.plan.points[i];
         let mut r = SweepResult {
             index: point.index,
@@ -157,16 +166,25 @@ impl SweepJob {
             estimate: None,
             error: None,
         };
+        let outcome = outcome.and_then(|(response, analysis)| {
+            // The closed forms have no answer for some states the full
+            // model reaches (e.g. a roll past the 45° optimum); the point
+            // then has none.
+            let estimate = closed_form(&analysis).map(run::checked).transpose()?;
+            Ok((response, estimate))
+        });
         match outcome {
-            Ok(analysis) => {
-                // The closed forms have no answer for some states the full
-                // model reaches (e.g. a roll past the 45° optimum); the point
-                // then has none.
-                r.estimate = closed_form(&analysis);
-                let response = AnalysisResponse::from(&analysis);
+            Ok((response, estimate)) => {
+                r.estimate = estimate;
                 match self.plan.output {
                     SweepOutput::Full => r.result = Some(response),
-                    SweepOutput::Summary => r.summary = Some(PointSummary::of(&response)),
+                    SweepOutput::Summary => match run::checked(PointSummary::of(&response)) {
+                        Ok(summary) => r.summary = Some(summary),
+                        Err(e) => {
+                            r.estimate = None;
+                            r.error = Some(e);
+                        }
+                    },
                 }
             }
             Err(e) => r.error = Some(e),
@@ -175,9 +193,8 @@ impl SweepJob {
     }
 
     fn run_point(&self, i: usize, previous: &mut Option<(usize, State)>) -> SweepResult {
-        let now = Instant::now();
-        if self.settings.deadline.is_some_and(|d| now >= d) {
-            return self.entry(i, Err(Failure::deadline(None)));
+        if self.settings.budget.check().is_err() {
+            return self.entry(i, Err(Failure::deadline(self.settings.budget.allowed_s())));
         }
         if self
             .settings
@@ -192,38 +209,30 @@ impl SweepJob {
             Ok(r) => r,
             Err(e) => return self.entry(i, Err(e.into())),
         };
-        let mut deadline = now + Duration::from_secs_f64(self.settings.point_deadline_s);
-        if let Some(d) = self.settings.deadline {
-            deadline = deadline.min(d);
+        let mut budget = Budget::within(Duration::from_secs_f64(self.settings.point_deadline_s))
+            .cancelled_by(Arc::clone(&self.cancelled));
+        if let Some(d) = self.settings.budget.deadline() {
+            budget = budget.ending_by(d);
         }
-        let budget = Budget::until(deadline).cancelled_by(Arc::clone(&self.cancelled));
-        let limits = &self.settings.limits;
-        let mut converted = match request.to_problem_with(limits, &self.cache, &budget) {
-            Ok(p) => p,
-            Err(e) => return self.entry(i, Err(e.into())),
-        };
-        converted.options.closed_form = self.plan.estimate;
-        converted.options.solver.deadline = Some(deadline);
         // Continue from the previous point only along the control: another
         // design is a different problem, and a cold start is more reliable.
         let warm = previous
             .as_ref()
             .filter(|(j, _)| only_control_differs(&self.plan, *j, i))
             .map(|(_, s)| s);
-        match analyze_from(&converted.problem, &converted.options, warm) {
-            Ok(analysis) => {
-                *previous = Some((i, analysis.equilibrium.state.clone()));
-                let mut entry = self.entry(i, Ok(analysis));
-                if let Some(result) = entry.result.as_mut() {
-                    result.warnings = converted.warnings;
-                }
-                entry
-            }
-            Err(e) => {
-                *previous = None;
-                self.entry(i, Err(Failure::analysis(e, &request, None)))
-            }
-        }
+        let run = Run {
+            limits: &self.settings.limits,
+            budget,
+            systems: &self.cache,
+            previous: warm,
+            closed_form: self.plan.estimate,
+        };
+        let outcome = run::analysis(&request, &run);
+        *previous = outcome
+            .as_ref()
+            .ok()
+            .map(|(_, a)| (i, a.equilibrium.state.clone()));
+        self.entry(i, outcome)
     }
 }
 

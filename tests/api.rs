@@ -687,10 +687,20 @@ async fn a_short_deadline_stops_the_lattice_build_on_every_endpoint() {
         "geometry": analysis["sail"]["geometry"],
         "condition": {"alpha_deg": 4.0},
     });
+    // The simulation's lattice is built under the same budget (it was once
+    // built unlimited, and the deadline looked at only after the work).
+    let simulate = json!({
+        "analysis": analysis,
+        "perturbation": {"mode": 0, "amplitude_deg": 0.1},
+        "duration_s": 20.0,
+        "time_step_s": 0.01,
+        "output_interval_s": 0.5,
+    });
     for (path, body) in [
         ("/v1/analyze", &analysis),
         ("/v1/estimate", &analysis),
         ("/v1/aero", &aero),
+        ("/v1/simulate", &simulate),
     ] {
         let start = std::time::Instant::now();
         let r = server.post(&client, path, body, None).await;

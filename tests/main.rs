@@ -4,6 +4,7 @@
 //! by `scripts/browser-test.sh`.
 
 mod api;
+mod architecture;
 mod cli;
 mod dynamics;
 mod studies;

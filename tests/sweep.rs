@@ -28,7 +28,7 @@ fn settings() -> SweepSettings {
     SweepSettings {
         limits: AnalysisLimits::default(),
         point_deadline_s: 60.0,
-        deadline: None,
+        budget: sailtrim_physics::Budget::unlimited(),
         stop: None,
     }
 }
@@ -171,7 +171,12 @@ fn continuation_along_the_control_gives_the_single_analyses() {
         let swept = r.result.as_ref().expect("every point solves");
         let mut single = sailtrim::reference::analysis_request();
         single.control.value = Some(*cl);
-        let (single, _) = run::analysis(&single, &AnalysisLimits::default(), None).expect("solves");
+        let limits = AnalysisLimits::default();
+        let (single, _) = run::analysis(
+            &single,
+            &run::Run::new(&limits, sailtrim_physics::Budget::unlimited()),
+        )
+        .expect("solves");
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-12);
         assert!(
             rel(

@@ -1,7 +1,7 @@
 //! The handlers. Each hands its work to the solver pool through [`solve`]
 //! and never calls a solver on the async runtime.
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use axum::Json;
 use axum::extract::State;
@@ -14,7 +14,7 @@ use super::extract::{JsonBody, QueryParams};
 use super::pool::PoolError;
 use super::problem::Problem;
 use crate::reference;
-use crate::run::{self, Deadline};
+use crate::run::{self, Run};
 use crate::wire::InputError;
 use crate::wire::atmosphere::AtmosphereResponse;
 use crate::wire::dynamics::{SimulateRequest, SimulateResponse, SimulationLimits};
@@ -22,28 +22,26 @@ use crate::wire::estimate::EstimateResponse;
 use crate::wire::request::AnalysisRequest;
 use crate::wire::response::AnalysisResponse;
 use crate::wire::vlm::{VlmRequest, VlmResponse};
+use sailtrim_physics::Budget;
 
 /// Runs `f` on the pool with the request's deadline; maps pool failures.
 async fn solve<T, F>(state: &AppState, f: F) -> Result<T, Problem>
 where
     T: Send + 'static,
-    F: FnOnce(Deadline) -> Result<T, Problem> + Send + 'static,
+    F: FnOnce(Budget) -> Result<T, Problem> + Send + 'static,
 {
     let seconds = state.config.deadline_s;
-    let deadline = Deadline {
-        at: Instant::now() + Duration::from_secs_f64(seconds),
-        seconds,
-        // The pool already runs one request per core.
-        threads: 1,
-    };
+    // The request's one budget, from its arrival; the pool already runs one
+    // request per core, so its work stays on one thread.
+    let budget = Budget::within(Duration::from_secs_f64(seconds)).with_threads(1);
     let result = state
         .pool
         .run(move || {
             // A job that waited in the queue past its deadline is not started.
-            if Instant::now() >= deadline.at {
+            if budget.check().is_err() {
                 return Err(Problem::deadline(seconds));
             }
-            f(deadline)
+            f(budget)
         })
         .await;
     metrics::gauge!("solver_pool_queue_depth").set(state.pool.queue_depth() as f64);
@@ -79,8 +77,8 @@ pub async fn analyze(
     JsonBody(request): JsonBody<AnalysisRequest>,
 ) -> Result<Json<AnalysisResponse>, Problem> {
     let limits = state.config.analysis_limits();
-    let response = solve(&state, move |deadline| {
-        let (r, _) = run::analysis(&request, &limits, Some(deadline))?;
+    let response = solve(&state, move |budget| {
+        let (r, _) = run::analysis(&request, &Run::new(&limits, budget))?;
         metrics::histogram!("solver_iterations").record(r.solver.iterations as f64);
         Ok(r)
     })
@@ -132,12 +130,11 @@ pub async fn simulate(
 ) -> Result<Response, Problem> {
     let limits = state.config.analysis_limits();
     let format = query.format;
-    let response = solve(&state, move |deadline| {
+    let response = solve(&state, move |budget| {
         let r = run::simulate(
             &request,
-            &limits,
+            &Run::new(&limits, budget),
             &SimulationLimits::default(),
-            Some(deadline),
         )?;
         Ok(match format {
             SimulationFormat::Json => Json(r).into_response(),
@@ -174,8 +171,8 @@ pub async fn aero(
     JsonBody(request): JsonBody<VlmRequest>,
 ) -> Result<Json<VlmResponse>, Problem> {
     let limits = state.config.analysis_limits().geometry;
-    let response = solve(&state, move |deadline| {
-        Ok(run::aero(&request, &limits, Some(deadline))?)
+    let response = solve(&state, move |budget| {
+        Ok(run::aero(&request, &limits, &budget)?)
     })
     .await?;
     Ok(Json(response))
@@ -200,8 +197,8 @@ pub async fn estimate(
     JsonBody(request): JsonBody<AnalysisRequest>,
 ) -> Result<Json<EstimateResponse>, Problem> {
     let limits = state.config.analysis_limits();
-    let response = solve(&state, move |deadline| {
-        Ok(run::estimate(&request, &limits, Some(deadline))?)
+    let response = solve(&state, move |budget| {
+        Ok(run::estimate(&request, &Run::new(&limits, budget))?)
     })
     .await?;
     Ok(Json(response))

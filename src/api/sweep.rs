@@ -29,6 +29,7 @@ use super::pool::Step;
 use super::problem::Problem;
 use crate::sweep::{Slot, SweepJob, SweepSettings};
 use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResult};
+use sailtrim_physics::Budget;
 
 pub const NDJSON: &str = "application/x-ndjson";
 
@@ -167,7 +168,7 @@ pub async fn sweep(
     let settings = SweepSettings {
         limits: state.config.analysis_limits(),
         point_deadline_s: state.config.deadline_s,
-        deadline: Some(started + Duration::from_secs_f64(state.config.sweep_deadline_s)),
+        budget: Budget::within(Duration::from_secs_f64(state.config.sweep_deadline_s)),
         stop: Some(Arc::clone(&state.draining)),
     };
     let (tx, mut rx) = mpsc::channel::<Message>(CHANNEL_RESULTS);

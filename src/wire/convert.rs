@@ -7,6 +7,7 @@
 
 use std::collections::BTreeMap;
 
+use sailtrim_physics::Stopped;
 use sailtrim_physics::Vec3;
 use sailtrim_physics::analysis::{DynamicsRequest, Options};
 use sailtrim_physics::atmosphere::GravityModel;
@@ -29,7 +30,7 @@ use super::request::{
 };
 use super::warning::Warning;
 use super::{FieldError, InputError, pointer_token};
-use crate::lattices::{BuildEach, BuildError, SystemSource};
+use crate::lattices::{BuildError, SystemSource};
 
 /// Limits the edge enforces on a request.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,11 +55,10 @@ impl Default for AnalysisLimits {
 pub enum ConvertError {
     #[error(transparent)]
     Input(#[from] InputError),
-    /// Building the lattice ran out of its budget
-    /// ([`VlmError::DeadlineExceeded`] or [`VlmError::Cancelled`]): the
-    /// request may be fine, there was no time to find out.
+    /// Building the lattice ran out of its budget (deadline or
+    /// cancellation): the request may be fine, there was no time to find out.
     #[error(transparent)]
-    Stopped(VlmError),
+    Stopped(#[from] Stopped),
 }
 
 /// A validated problem, how to analyse it, and what the conversion
@@ -71,20 +71,10 @@ pub struct Converted {
 }
 
 impl AnalysisRequest {
-    /// Validates and converts (meshing and factoring the lattice, however
-    /// long that takes).
-    pub fn to_problem(&self, limits: &AnalysisLimits) -> Result<Converted, InputError> {
-        self.to_problem_with(limits, &BuildEach, &Budget::unlimited())
-            .map_err(|e| match e {
-                ConvertError::Input(i) => i,
-                // An unlimited budget is never spent.
-                ConvertError::Stopped(v) => InputError::field("/sail/geometry", v.to_string()),
-            })
-    }
-
-    /// As [`Self::to_problem`], taking the factored lattice from `systems`
+    /// Validates and converts, taking the factored lattice from `systems`
     /// (a sweep shares one factorization between points of one geometry)
-    /// and giving up on its build when `budget` runs out.
+    /// and giving up on its build when `budget` runs out. Called only by
+    /// [`crate::run::convert`].
     pub fn to_problem_with(
         &self,
         limits: &AnalysisLimits,
@@ -459,9 +449,7 @@ impl AnalysisRequest {
                         budget,
                     )
                     .map_err(|e| match e {
-                        BuildError::Vlm(v @ (VlmError::DeadlineExceeded | VlmError::Cancelled)) => {
-                            ConvertError::Stopped(v)
-                        }
+                        BuildError::Vlm(VlmError::Stopped(s)) => ConvertError::Stopped(s),
                         BuildError::Geometry(g) => {
                             geometry.lattice_error(&g, "/sail/geometry").into()
                         }

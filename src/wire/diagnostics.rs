@@ -310,7 +310,7 @@ impl Failure {
         match e {
             AnalysisError::Invalid(i) => request.invalid(&i).into(),
             AnalysisError::NoEquilibrium(n) => Failure::no_equilibrium(&n),
-            AnalysisError::DeadlineExceeded => Failure::deadline(deadline_s),
+            AnalysisError::Stopped(_) => Failure::deadline(deadline_s),
         }
     }
 }

@@ -440,7 +440,7 @@ impl SimulateRequest {
                     .collect(),
             },
             max_steps: limits.max_steps,
-            deadline: None,
+            budget: sailtrim_physics::Budget::unlimited(),
         };
         input.check().map_err(simulation_error)?;
         let samples = (self.duration_s / self.output_interval_s.max(self.time_step_s)).ceil();

@@ -276,7 +276,9 @@ impl From<StopReason> for StopReasonName {
             StopReason::Stalled => StopReasonName::Stalled,
             StopReason::Diverged => StopReasonName::Diverged,
             StopReason::SingularJacobian => StopReasonName::SingularJacobian,
-            StopReason::DeadlineExceeded => StopReasonName::DeadlineExceeded,
+            // A stopped solve is answered as a deadline before any report
+            // is made; a cancelled one has nobody to answer.
+            StopReason::Stopped(_) => StopReasonName::DeadlineExceeded,
         }
     }
 }

@@ -9,6 +9,7 @@
 pub mod analysis;
 pub mod atmosphere;
 pub mod balloon;
+pub mod budget;
 pub mod check;
 pub mod closed_form;
 pub mod dynamics;
@@ -21,4 +22,5 @@ pub mod vector;
 pub mod vlm;
 pub mod wind;
 
+pub use budget::{Budget, Stopped};
 pub use vector::Vec3;

@@ -625,12 +625,12 @@ fn bad_inertia_and_simulation_inputs_are_typed_errors() {
         ));
     }
     let late = SimulationInput {
-        deadline: Some(std::time::Instant::now()),
+        budget: sailtrim_physics::Budget::until(std::time::Instant::now()),
         ..SimulationInput::default()
     };
     assert!(matches!(
         d.simulate(&late),
-        Err(DynamicsError::DeadlineExceeded { .. })
+        Err(DynamicsError::Stopped { .. })
     ));
 }
 

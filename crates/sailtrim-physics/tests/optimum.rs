@@ -498,15 +498,12 @@ fn the_problems_own_control_is_ignored() {
 fn a_deadline_already_past_is_returned_as_an_error_at_once() {
     let p = reference_problem(ControlMode::Alpha(0.0));
     let opts = SolverOptions {
-        deadline: Some(Instant::now()),
+        budget: sailtrim_physics::Budget::until(Instant::now()),
         ..options()
     };
     for variable in VARIABLES {
         let e = maximize_cross_wind_drift(&p, variable, &opts).unwrap_err();
-        assert!(
-            matches!(e, EquilibriumError::DeadlineExceeded { .. }),
-            "{e:?}"
-        );
+        assert!(matches!(e, EquilibriumError::Stopped { .. }), "{e:?}");
     }
 }
 

@@ -1,7 +1,7 @@
 //! Vortex-lattice validation against closed forms, published values, AVL 3.52
 //! and invariants.
 //!
-//! References: `shared/reference/vlm-cases.md` (quoted by section below) and
+//! References: `docs/reference/vlm-cases.md` (quoted by section below) and
 //! `tests/data/avl/reference.json` (AVL 3.52 through optvl 2.5.0; provenance,
 //! lattices and conventions in `tests/data/avl/README.md`). AVL numbers are
 //! compared on like lattices; each quantity has its own tolerance.
@@ -77,7 +77,7 @@ fn control(name: &str, hinge: f64) -> SectionControl {
 }
 
 /// Flat rectangular plate of chord 1 from y = −AR/2 to +AR/2, cosine/cosine,
-/// moment reference at the root quarter chord (`vlm-cases.md` §1).
+/// moment reference at the root quarter chord (`docs/reference/vlm-cases.md` §1).
 fn rectangle(aspect_ratio: f64, span_panels: usize, chord_panels: usize) -> Geometry {
     let b = aspect_ratio;
     Geometry {

@@ -1,6 +1,6 @@
 //! The deadline contract of building a VLM system (issue 11, item 5): a
 //! lattice whose assembly and factorization take seconds, given half a
-//! second, gives up with `VlmError::DeadlineExceeded` at about half a second,
+//! second, gives up with `VlmError::Stopped(Stopped::DeadlineExceeded)` at about half a second,
 //! because the budget is checked during the assembly and between the blocks
 //! of the LU. These tests bound a wall time because that bound is the
 //! contract, not a speed claim; the margins are generous for a shared machine.
@@ -9,6 +9,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
+use sailtrim_physics::Stopped;
 use sailtrim_physics::geometry::GeometryLimits;
 use sailtrim_physics::geometry::mesh::Lattice;
 use sailtrim_physics::reference::rectangular_plate;
@@ -37,7 +38,7 @@ fn a_4000_panel_system_given_half_a_second_gives_up_at_about_half_a_second() {
     // kernels: seconds on the 2-core development machine. A machine fast
     // enough to finish inside the deadline may answer; nothing may answer late.
     match result {
-        Err(e) => assert_eq!(e, VlmError::DeadlineExceeded),
+        Err(e) => assert_eq!(e, VlmError::Stopped(Stopped::DeadlineExceeded)),
         Ok(_) => assert!(elapsed < 0.5, "answered after the deadline, at {elapsed} s"),
     }
     assert!(elapsed < 1.5, "gave up only after {elapsed} s");
@@ -47,7 +48,10 @@ fn a_4000_panel_system_given_half_a_second_gives_up_at_about_half_a_second() {
 fn a_deadline_already_past_stops_before_any_work() {
     let started = Instant::now();
     let result = VlmSystem::new_with(lattice_4000(), 0.0, &Budget::until(started));
-    assert_eq!(result.err(), Some(VlmError::DeadlineExceeded));
+    assert_eq!(
+        result.err(),
+        Some(VlmError::Stopped(Stopped::DeadlineExceeded))
+    );
 }
 
 #[test]
@@ -65,7 +69,7 @@ fn a_cancellation_from_another_thread_stops_a_4000_panel_system() {
     });
     let elapsed = started.elapsed().as_secs_f64();
     match result {
-        Err(e) => assert_eq!(e, VlmError::Cancelled),
+        Err(e) => assert_eq!(e, VlmError::Stopped(Stopped::Cancelled)),
         Ok(_) => assert!(
             elapsed < 0.2,
             "finished after the cancellation, at {elapsed} s"

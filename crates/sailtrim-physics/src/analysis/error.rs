@@ -29,26 +29,6 @@ pub enum NoEquilibriumReason {
     ClosedForm,
 }
 
-impl NoEquilibriumReason {
-    /// Snake-case name, as on the wire.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            NoEquilibriumReason::NotConverged(r) => r.as_str(),
-            NoEquilibriumReason::SlackTether => "slack_tether",
-            NoEquilibriumReason::SailAboveBalloon => "sail_above_balloon",
-            NoEquilibriumReason::NoRelativeWind => "no_relative_wind",
-            NoEquilibriumReason::BalloonCannotFloat => "balloon_cannot_float",
-            NoEquilibriumReason::OutsideAtmosphere => "outside_atmosphere",
-            NoEquilibriumReason::OutsideModelRange => "outside_model_range",
-            NoEquilibriumReason::NoFeasibleSetting => "no_feasible_setting",
-            NoEquilibriumReason::Aerodynamics => "aerodynamics",
-            NoEquilibriumReason::NonFiniteIterate => "non_finite_iterate",
-            NoEquilibriumReason::EigenvaluesNotConverged => "eigenvalues_not_converged",
-            NoEquilibriumReason::ClosedForm => "closed_form",
-        }
-    }
-}
-
 /// No physical equilibrium, with what the solver knows of why.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{message}")]
@@ -105,8 +85,9 @@ pub enum AnalysisError {
     Invalid(#[from] InvalidInput),
     #[error(transparent)]
     NoEquilibrium(#[from] NoEquilibrium),
-    #[error("the analysis ran past its deadline")]
-    DeadlineExceeded,
+    /// The request's budget (deadline or cancellation) ended the analysis.
+    #[error(transparent)]
+    Stopped(#[from] crate::budget::Stopped),
 }
 
 impl From<EquilibriumError> for AnalysisError {
@@ -115,7 +96,7 @@ impl From<EquilibriumError> for AnalysisError {
         let message = e.to_string();
         let reason = match e {
             EquilibriumError::Invalid(i) => return AnalysisError::Invalid(i),
-            EquilibriumError::DeadlineExceeded { .. } => return AnalysisError::DeadlineExceeded,
+            EquilibriumError::Stopped { reason, .. } => return AnalysisError::Stopped(reason),
             EquilibriumError::NotConverged {
                 reason,
                 iterations,

@@ -144,6 +144,8 @@ pub fn analyze_from(
         }
     };
     let problem = problem.as_ref();
+    // The one budget is checked between phases as well as inside them.
+    options.solver.budget.check()?;
     let stability = stability::analyze(problem, &equilibrium)?;
     let frame = equilibrium.state.o_frame();
     let guidance = Guidance::of(&equilibrium.state, &frame);
@@ -160,6 +162,7 @@ pub fn analyze_from(
     }
     let dynamics = match (&options.dynamics, inertia) {
         (Some(d), Some(inertia)) => {
+            options.solver.budget.check()?;
             let modes = dynamics::modes(problem, &equilibrium, &d.inertia, &d.model);
             if let Err(DynamicsError::Input(e)) = &modes {
                 return Err(e.clone().into());

@@ -70,8 +70,12 @@ pub enum DynamicsError {
     EigenvaluesNotConverged,
     #[error("the motion left the model's coordinates: {0}")]
     LeftChart(String),
-    #[error("the simulation ran past its deadline at t = {time_s:.3} s")]
-    DeadlineExceeded { time_s: f64 },
+    /// The request's budget ended the integration.
+    #[error("{reason} at t = {time_s:.3} s of the simulation")]
+    Stopped {
+        reason: crate::budget::Stopped,
+        time_s: f64,
+    },
     #[error("the tether's cable: {0}")]
     Cable(String),
     #[error("the level-flight trim did not converge (residual {residual:e})")]

@@ -86,9 +86,9 @@ pub struct SimulationInput {
     pub gust: Gust,
     /// Cap on the number of steps (blocking work cannot be cancelled from outside).
     pub max_steps: usize,
-    /// Checked every 100 steps: past it the run stops with
-    /// [`DynamicsError::DeadlineExceeded`].
-    pub deadline: Option<std::time::Instant>,
+    /// The request's budget, checked every 100 steps: once spent the run
+    /// stops with [`DynamicsError::Stopped`].
+    pub budget: crate::budget::Budget,
 }
 
 impl Default for SimulationInput {
@@ -100,7 +100,7 @@ impl Default for SimulationInput {
             perturbation: Perturbation::None,
             gust: Gust::default(),
             max_steps: 2_000_000,
-            deadline: None,
+            budget: crate::budget::Budget::unlimited(),
         }
     }
 }
@@ -184,12 +184,11 @@ pub(crate) fn integrate(
         if k == steps {
             break;
         }
-        if k % 100 == 0
-            && input
-                .deadline
-                .is_some_and(|d| std::time::Instant::now() >= d)
-        {
-            return Err(DynamicsError::DeadlineExceeded { time_s: t });
+        if k % 100 == 0 {
+            input
+                .budget
+                .check()
+                .map_err(|reason| DynamicsError::Stopped { reason, time_s: t })?;
         }
         let (k2, _) = f(t + 0.5 * h, &(&x + &k1 * (0.5 * h))).map_err(|e| at_time(e, t))?;
         let (k3, _) = f(t + 0.5 * h, &(&x + &k2 * (0.5 * h))).map_err(|e| at_time(e, t))?;

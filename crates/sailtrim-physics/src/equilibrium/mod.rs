@@ -135,8 +135,12 @@ pub enum EquilibriumError {
     /// No setting of the searched control gives a feasible equilibrium.
     #[error("{reason}")]
     NoFeasibleSetting { reason: String },
-    #[error("the solve ran past its deadline after {iterations} iterations")]
-    DeadlineExceeded { iterations: usize },
+    /// The request's budget ended the solve.
+    #[error("{reason} after {iterations} iterations of the solve")]
+    Stopped {
+        reason: crate::budget::Stopped,
+        iterations: usize,
+    },
 }
 
 /// Why the balloon has no float altitude.

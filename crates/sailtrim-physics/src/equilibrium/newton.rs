@@ -2,8 +2,6 @@
 //! the chapter-3 closed forms, a finite-difference Jacobian, a backtracking
 //! line search, and continuation in the control when a direct solve fails.
 
-use std::time::Instant;
-
 use nalgebra::{SMatrix, SVector};
 
 use super::input::{Input, InvalidInput, Issues};
@@ -11,17 +9,19 @@ use super::state::KM;
 use super::validate::{MAX_ALPHA_RAD, MAX_ELEVATOR_LIMIT_RAD};
 use super::{ControlMode, Equilibrium, EquilibriumError, Flags, FloatFailure, Problem, State};
 use crate::atmosphere::{MAX_ALTITUDE_M, us76};
+use crate::budget::{Budget, Stopped};
 use crate::frames::{attitude, geometry_to_body, wind_frame};
 use crate::vector::{Vec2, Vec3};
 
 /// Caps on the solve; blocking work cannot be cancelled from outside, so
-/// the deadline is checked between iterations.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// the request's budget is checked between iterations.
+#[derive(Debug, Clone, PartialEq)]
 pub struct SolverOptions {
     pub max_iterations: usize,
     /// Largest scaled residual accepted.
     pub tolerance: f64,
-    pub deadline: Option<Instant>,
+    /// The request's one budget (deadline and cancellation).
+    pub budget: Budget,
     /// Steps of continuation in the control if a direct solve fails (0: none).
     pub continuation_steps: usize,
 }
@@ -31,7 +31,7 @@ impl Default for SolverOptions {
         SolverOptions {
             max_iterations: 60,
             tolerance: 1e-9,
-            deadline: None,
+            budget: Budget::unlimited(),
             continuation_steps: 4,
         }
     }
@@ -76,26 +76,28 @@ pub enum StopReason {
     Diverged,
     /// The Jacobian is singular (or its solve not finite): no Newton direction.
     SingularJacobian,
-    DeadlineExceeded,
+    /// The request's budget ran out (deadline) or was cancelled.
+    Stopped(Stopped),
 }
 
 impl StopReason {
-    /// Snake-case name, as on the wire.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            StopReason::Converged => "converged",
-            StopReason::MaxIterations => "max_iterations",
-            StopReason::Stalled => "stalled",
-            StopReason::Diverged => "diverged",
-            StopReason::SingularJacobian => "singular_jacobian",
-            StopReason::DeadlineExceeded => "deadline_exceeded",
-        }
+    /// Whether the budget, not the problem, ended the solve.
+    pub fn is_stopped(&self) -> bool {
+        matches!(self, StopReason::Stopped(_))
     }
 }
 
+/// In words, for messages (the wire has its own names).
 impl std::fmt::Display for StopReason {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
+        match self {
+            StopReason::Converged => f.write_str("converged"),
+            StopReason::MaxIterations => f.write_str("iteration limit reached"),
+            StopReason::Stalled => f.write_str("stalled"),
+            StopReason::Diverged => f.write_str("diverged"),
+            StopReason::SingularJacobian => f.write_str("singular Jacobian"),
+            StopReason::Stopped(s) => write!(f, "{s}"),
+        }
     }
 }
 
@@ -142,7 +144,7 @@ pub(super) fn solve(
     if let Some(previous) = warm {
         let x = problem.scale(&previous.unknowns());
         let out = newton(problem, mass, x, options, &mut evaluations);
-        if out.reason == StopReason::DeadlineExceeded {
+        if out.reason.is_stopped() {
             return finish(problem, mass, out, 0, evaluations);
         }
         if out.reason == StopReason::Converged {
@@ -156,24 +158,21 @@ pub(super) fn solve(
     let x0 = start(problem, mass, &mut evaluations)?;
     let mut out = newton(problem, mass, x0, options, &mut evaluations);
     let mut steps_used = 0;
-    if out.reason != StopReason::Converged
-        && out.reason != StopReason::DeadlineExceeded
-        && problem.cable.is_some()
-    {
+    if out.reason != StopReason::Converged && !out.reason.is_stopped() && problem.cable.is_some() {
         // A line with mass and drag: start again from the straight tether's answer.
         let mut straight = problem.clone();
         straight.cable = None;
         let s = newton(&straight, mass, x0, options, &mut evaluations);
         if s.reason == StopReason::Converged {
             let o = newton(problem, mass, s.x, options, &mut evaluations);
-            if o.reason == StopReason::Converged || o.reason == StopReason::DeadlineExceeded {
+            if o.reason == StopReason::Converged || o.reason.is_stopped() {
                 out = o;
                 steps_used = 1;
             }
         }
     }
     if out.reason != StopReason::Converged
-        && out.reason != StopReason::DeadlineExceeded
+        && !out.reason.is_stopped()
         && options.continuation_steps > 0
     {
         // Continuation: approach the commanded control from a gentle one.
@@ -207,7 +206,7 @@ pub(super) fn solve(
                 out = o;
             }
         }
-        if let Some(f) = failed.filter(|f| f.reason == StopReason::DeadlineExceeded) {
+        if let Some(f) = failed.filter(|f| f.reason.is_stopped()) {
             out = f;
         }
     }
@@ -222,8 +221,9 @@ fn finish(
     steps_used: usize,
     evaluations: usize,
 ) -> Result<Equilibrium, EquilibriumError> {
-    if out.reason == StopReason::DeadlineExceeded {
-        return Err(EquilibriumError::DeadlineExceeded {
+    if let StopReason::Stopped(reason) = out.reason {
+        return Err(EquilibriumError::Stopped {
+            reason,
             iterations: out.iterations,
         });
     }
@@ -473,8 +473,8 @@ fn newton(
         if iterations >= options.max_iterations {
             return stop(StopReason::MaxIterations, None, x, iterations);
         }
-        if options.deadline.is_some_and(|d| Instant::now() >= d) {
-            return stop(StopReason::DeadlineExceeded, None, x, iterations);
+        if let Err(reason) = options.budget.check() {
+            return stop(StopReason::Stopped(reason), None, x, iterations);
         }
         iterations += 1;
         // Forward-difference Jacobian of the scaled system.

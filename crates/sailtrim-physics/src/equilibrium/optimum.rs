@@ -141,7 +141,7 @@ pub struct Optimum {
 /// saturation, taut tether. `problem.control` is ignored.
 ///
 /// Errors: the problem's own faults ([`EquilibriumError::Invalid`],
-/// [`EquilibriumError::NoFloat`]) and [`EquilibriumError::DeadlineExceeded`]
+/// [`EquilibriumError::NoFloat`]) and [`EquilibriumError::Stopped`]
 /// at once; when no scanned setting is feasible, the last solver error if
 /// none converged, else [`EquilibriumError::NoFeasibleSetting`] naming the
 /// constraints the samples violate.
@@ -361,7 +361,7 @@ impl Search<'_> {
         };
         let eq = match result {
             Ok(eq) => eq,
-            Err(e @ EquilibriumError::DeadlineExceeded { .. })
+            Err(e @ EquilibriumError::Stopped { .. })
             | Err(e @ EquilibriumError::Invalid(_))
             | Err(e @ EquilibriumError::NoFloat(_)) => return Err(e),
             Err(e @ EquilibriumError::SlackTether { .. }) => {

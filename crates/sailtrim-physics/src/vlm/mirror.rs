@@ -329,7 +329,7 @@ impl Mirror {
                 let anti = if in_anti(k) { ap.next() } else { None };
                 self.fold(&wash, sym, anti);
             }
-            Ok(())
+            Ok::<(), crate::budget::Stopped>(())
         })?;
         Ok(())
     }

@@ -72,10 +72,9 @@ pub enum VlmError {
         residual: f64,
         iterations: usize,
     },
-    #[error("building the vortex-lattice system ran past its deadline")]
-    DeadlineExceeded,
-    #[error("building the vortex-lattice system was cancelled")]
-    Cancelled,
+    /// The budget ran out (deadline or cancellation) while the system was built.
+    #[error("building the vortex-lattice system stopped: {0}")]
+    Stopped(#[from] crate::budget::Stopped),
     #[error("the influence matrix needs {bytes} bytes, more memory than is available")]
     OutOfMemory { bytes: usize },
 }

@@ -1,7 +1,7 @@
 //! The factored vortex-lattice system of one lattice at one Mach number:
 //! influence matrix, LU factors, unit circulation solutions, and the induced
 //! velocities those solutions cause at the bound-vortex midpoints; and the
-//! [`Budget`] (deadline, cancellation) that building one may be given.
+//! [`Budget`] (deadline, cancellation, threads) that building one may be given.
 //!
 //! The circulation is linear in the freestream and body rates, and (with
 //! AVL's linearised control normals) in each control deflection times those:
@@ -18,8 +18,7 @@
 //! blocks; the kernels check it every few rows.
 
 use std::cell::RefCell;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+
 use std::time::Instant;
 
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -37,6 +36,7 @@ use super::kernel::trefftz_vortex;
 use super::mirror::Mirror;
 use super::parallel;
 use super::rows::Horseshoes;
+pub use crate::budget::Budget;
 use crate::geometry::mesh::Lattice;
 use crate::vector::Vec3;
 
@@ -89,67 +89,6 @@ impl PhaseTimes {
     }
 }
 
-/// How long building a system may take, a flag that cancels it, and how
-/// many threads it may use. A blocking solve cannot be stopped from outside,
-/// so it checks the first two itself: every few rows of the kernels and
-/// between the blocks of the factorization.
-#[derive(Debug, Clone, Default)]
-pub struct Budget {
-    deadline: Option<Instant>,
-    cancel: Option<Arc<AtomicBool>>,
-    /// 0 and 1 both mean the calling thread alone.
-    threads: usize,
-}
-
-impl Budget {
-    /// No deadline, no cancellation.
-    pub fn unlimited() -> Budget {
-        Budget::default()
-    }
-
-    /// Gives up at `deadline`.
-    pub fn until(deadline: Instant) -> Budget {
-        Budget {
-            deadline: Some(deadline),
-            ..Budget::default()
-        }
-    }
-
-    /// Lets the build run on up to `threads` threads (the calling one
-    /// included): a single request on an otherwise idle machine. A pool that
-    /// already runs one build per core leaves it at one.
-    pub fn with_threads(mut self, threads: usize) -> Budget {
-        self.threads = threads;
-        self
-    }
-
-    /// The threads the build may use, at least 1.
-    pub fn threads(&self) -> usize {
-        self.threads.max(1)
-    }
-
-    /// Also gives up once `flag` is set (e.g. the client went away).
-    pub fn cancelled_by(mut self, flag: Arc<AtomicBool>) -> Budget {
-        self.cancel = Some(flag);
-        self
-    }
-
-    /// [`VlmError::DeadlineExceeded`] past the deadline, [`VlmError::Cancelled`] once cancelled.
-    pub fn check(&self) -> Result<(), VlmError> {
-        if self
-            .cancel
-            .as_ref()
-            .is_some_and(|c| c.load(Ordering::Relaxed))
-        {
-            return Err(VlmError::Cancelled);
-        }
-        if self.deadline.is_some_and(|d| Instant::now() >= d) {
-            return Err(VlmError::DeadlineExceeded);
-        }
-        Ok(())
-    }
-}
-
 /// Panels per thread below which a build stays on fewer threads than its
 /// budget lends: at 608 panels a second thread cost more CPU (its stack,
 /// its allocator's fresh pages, the LU's serial panels) than it saved in
@@ -166,8 +105,8 @@ impl VlmSystem {
         Self::new_with(lattice, mach, &Budget::unlimited())
     }
 
-    /// As [`VlmSystem::new`], giving up with [`VlmError::DeadlineExceeded`]
-    /// (or [`VlmError::Cancelled`]) when `budget` runs out.
+    /// As [`VlmSystem::new`], giving up with [`VlmError::Stopped(Stopped::DeadlineExceeded)`]
+    /// (or [`VlmError::Stopped(Stopped::Cancelled)`]) when `budget` runs out.
     pub fn new_with(lattice: Lattice, mach: f64, budget: &Budget) -> Result<VlmSystem, VlmError> {
         Self::build(lattice, mach, budget).map(|(s, _)| s)
     }
@@ -388,7 +327,7 @@ fn influence_matrix(
             let p = &panels[i];
             horseshoes.normal_wash(p.control_point, p.normal, own[i], column);
         }
-        Ok(())
+        Ok::<(), crate::budget::Stopped>(())
     })?;
     Ok(at)
 }
@@ -550,7 +489,7 @@ impl Lu {
                     );
                     c += w;
                 }
-                Ok(())
+                Ok::<(), crate::budget::Stopped>(())
             })?;
             k += width;
         }
@@ -881,6 +820,9 @@ fn trefftz_matrix(lattice: &Lattice) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::budget::Stopped;
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicBool;
 
     /// A well-conditioned, non-symmetric matrix that needs pivoting: the
     /// large entries sit where `i + 3j ≡ 0 (mod n)`, a permutation only
@@ -1002,7 +944,7 @@ mod tests {
                 &past
             )
             .err(),
-            Some(VlmError::DeadlineExceeded)
+            Some(VlmError::Stopped(Stopped::DeadlineExceeded))
         );
         let flag = Arc::new(AtomicBool::new(true));
         let cancelled = Budget::unlimited().cancelled_by(flag);
@@ -1012,7 +954,7 @@ mod tests {
                 &cancelled
             )
             .err(),
-            Some(VlmError::Cancelled)
+            Some(VlmError::Stopped(Stopped::Cancelled))
         );
     }
 }
