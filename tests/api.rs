@@ -212,6 +212,15 @@ async fn invalid_fields_are_422_with_their_json_pointers() {
             Box::new(|r| r["control"]["value"] = json!(1.7)),
             "/control/value",
         ),
+        // Meaningless far above a turn: the float spacing passes 360° near 1e16.
+        (
+            Box::new(|r| {
+                let altitude = r["wind"]["profile"][0]["altitude_m"].clone();
+                r["wind"]["profile"][0] =
+                    json!({"altitude_m": altitude, "speed_mps": 5.0, "direction_deg": 1e308})
+            }),
+            "/wind/profile/0",
+        ),
         (
             Box::new(|r| r["sail"]["geometry"]["parametric"]["wing"]["tip_chord_m"] = json!(0.0)),
             "/sail/geometry/parametric/wing/tip_chord_m",

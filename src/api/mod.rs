@@ -215,6 +215,29 @@ async fn close_after_refusal(mut res: axum::response::Response) -> axum::respons
     res
 }
 
+/// A body whose declared `Content-Length` is over the limit is refused
+/// before a byte of it is read: at once, not after the body-read timeout,
+/// and before hyper answers `Expect: 100-continue` (it does so only once the
+/// body is polled). Chunked bodies are measured as they are read.
+async fn refuse_declared_oversize(
+    limit: usize,
+    req: Request<axum::body::Body>,
+    next: axum::middleware::Next,
+) -> axum::response::Response {
+    let declared = req
+        .headers()
+        .get(header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.trim().parse::<u64>().ok());
+    match declared {
+        Some(n) if n > limit as u64 => axum::response::IntoResponse::into_response(Problem::of(
+            crate::wire::diagnostics::ProblemType::BodyTooLarge,
+            format!("the declared body of {n} bytes exceeds the service's limit of {limit} bytes"),
+        )),
+        _ => next.run(req).await,
+    }
+}
+
 /// The router of a separate metrics listener: `/metrics` only.
 pub fn metrics_app(state: AppState) -> Router {
     let _ = metrics::handle();
@@ -266,7 +289,10 @@ pub fn app(state: AppState) -> Router {
                 "this route does not accept that method",
             )
         });
-    api.layer(axum::middleware::from_fn(metrics::track))
+    api.layer(axum::middleware::from_fn(move |req, next| {
+        refuse_declared_oversize(body_limit, req, next)
+    }))
+    .layer(axum::middleware::from_fn(metrics::track))
         .layer(DefaultBodyLimit::max(body_limit))
         .layer(Extension(body_timeout))
         // Streamed sweeps are not compressed: gzip would hold lines back.

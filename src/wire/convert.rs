@@ -61,6 +61,11 @@ pub enum ConvertError {
     Stopped(#[from] Stopped),
 }
 
+/// The largest meteorological direction accepted, in either sense. Far above
+/// it a float cannot tell directions apart (its spacing passes 360° near
+/// 1e16), and no data source writes more than one turn.
+const MAX_DIRECTION_DEG: f64 = 3600.0;
+
 /// A validated problem, how to analyse it, and what the conversion
 /// approximated (the response's `warnings`).
 #[derive(Debug, Clone)]
@@ -319,11 +324,11 @@ impl AnalysisRequest {
                 WindRow::SpeedDirection(d)
                     if !(d.speed_mps.is_finite()
                         && d.speed_mps >= 0.0
-                        && d.direction_deg.is_finite()) =>
+                        && d.direction_deg.abs() <= MAX_DIRECTION_DEG) =>
                 {
                     Some(field(
                         format!("/wind/profile/{i}"),
-                        "speed_mps must be a finite number ≥ 0 and direction_deg finite",
+                        "speed_mps must be a finite number ≥ 0 and direction_deg within ±3600°",
                     ))
                 }
                 _ => None,

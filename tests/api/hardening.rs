@@ -556,6 +556,37 @@ async fn a_body_over_the_limit_gets_a_readable_413_with_connection_close() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_declared_gigabyte_is_refused_at_once_and_100_continue_is_not_sent() {
+    let server = start(Config {
+        max_body_bytes: 64 * 1024,
+        body_read_timeout_s: 15.0,
+        ..config()
+    })
+    .await;
+    for extra in ["", "Expect: 100-continue\r\n"] {
+        let mut s = TcpStream::connect(host(&server)).await.unwrap();
+        let head = post_head("/v1/analyze", &host(&server), 1 << 30, extra);
+        s.write_all(head.as_bytes()).await.unwrap();
+        let started = std::time::Instant::now();
+        // Nothing of the body is sent: the answer must not wait for it.
+        let got = read_until_closed(&mut s, Duration::from_secs(5))
+            .await
+            .unwrap_or_else(|partial| partial);
+        let text = String::from_utf8_lossy(&got);
+        assert!(
+            started.elapsed() < Duration::from_secs(1),
+            "answered after {:?}",
+            started.elapsed()
+        );
+        assert!(text.starts_with("HTTP/1.1 413"), "{extra:?}: {text}");
+        assert!(!text.contains("100 Continue"), "{text}");
+        assert!(text.contains("application/problem+json"), "{text}");
+        assert!(text.contains("1073741824 bytes"), "{text}");
+    }
+    server.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_early_503_reaches_a_keep_alive_client_with_retry_after_and_connection_close() {
     let server = start(Config {
         workers: 1,
