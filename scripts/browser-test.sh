@@ -19,7 +19,9 @@ echo "== npm ci (tests/browser)"
 (cd tests/browser && npm ci --no-audit --no-fund --loglevel=error)
 
 echo "== release binary"
-cargo build --release --locked --quiet --bin sailtrim
+# $SAILTRIM_BIN (.ci/run's one release build; tests/browser/lib.mjs runs it),
+# else this checkout's release build.
+if [[ -z "${SAILTRIM_BIN:-}" ]]; then cargo build --release --locked --quiet --bin sailtrim; fi
 
 cd tests/browser
 if [[ "${1:-}" == "--screenshot" ]]; then

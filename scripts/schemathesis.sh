@@ -13,14 +13,16 @@ if [ ! -x "$venv/bin/schemathesis" ] || ! "$venv/bin/schemathesis" --version 2>/
   "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-input "schemathesis==$version"
 fi
 
-cargo build --release --locked --quiet --bin sailtrim
+# The binary: $SAILTRIM_BIN (.ci/run's one release build), else this checkout's.
+bin="${SAILTRIM_BIN:-target/release/sailtrim}"
+if [ -z "${SAILTRIM_BIN:-}" ]; then cargo build --release --locked --quiet --bin sailtrim; fi
 port="${SCHEMATHESIS_PORT:-18631}"
 log="target/schemathesis-server.log"
-SAILTRIM_BIND="127.0.0.1:$port" RUST_LOG=warn target/release/sailtrim serve >"$log" 2>&1 &
+SAILTRIM_BIND="127.0.0.1:$port" RUST_LOG=warn "$bin" serve >"$log" 2>&1 &
 server=$!
 trap 'kill "$server" 2>/dev/null || true; wait "$server" 2>/dev/null || true' EXIT
 for _ in $(seq 1 100); do
-  target/release/sailtrim healthcheck --url "http://127.0.0.1:$port/healthz" >/dev/null 2>&1 && break
+  "$bin" healthcheck --url "http://127.0.0.1:$port/healthz" >/dev/null 2>&1 && break
   sleep 0.1
 done
 
