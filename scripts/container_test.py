@@ -295,14 +295,23 @@ def run_service(port: int, mport: int) -> dict:
 # --- 3. drain on SIGTERM ----------------------------------------------------
 
 
-def slow_request(reference: dict) -> dict:
-    """The reference design on a fine lattice: one solve of a few seconds."""
+def slow_request(reference: dict, factor: int) -> dict:
+    """The reference design with `factor` times the spanwise panels of each
+    surface: one analysis of a few seconds on one worker."""
     req = copy.deepcopy(reference)
-    for surface in ("wing", "tail"):
-        s = req.get(surface)
-        if isinstance(s, dict) and "spanwise_panels" in s:
-            s["spanwise_panels"] = s["spanwise_panels"] * 4
-            s["chordwise_panels"] = s.get("chordwise_panels", 4) * 2
+
+    def scale(node) -> None:
+        if isinstance(node, dict):
+            if isinstance(node.get("spanwise_panels"), int):
+                node["spanwise_panels"] *= factor
+            for v in node.values():
+                scale(v)
+        elif isinstance(node, list):
+            for v in node:
+                scale(v)
+
+    scale(req)
+    check(req != reference, "no spanwise_panels in the reference request to scale")
     return req
 
 
@@ -319,11 +328,16 @@ def check_drain(port: int, mport: int, reference: dict) -> None:
     base = f"http://127.0.0.1:{port}"
     env = dict(e.split("=", 1) for e in inspect(SERVE)["Config"]["Env"])
     drain_s = float(env.get("SAILTRIM_DRAIN_TIMEOUT_S", "15"))
-    req = slow_request(reference)
-    t0 = time.monotonic()
-    status, _, body = post_json(base + "/v1/analyze", req)
-    solo = time.monotonic() - t0
-    check(status == 200, f"the slow request alone: {status} {body[:300]!r}")
+    # A request long enough to be caught in flight: finer lattices until one
+    # takes 1.5 s alone (within the 10 s deadline, the panel limit).
+    for factor in (4, 8, 12, 16):
+        req = slow_request(reference, factor)
+        t0 = time.monotonic()
+        status, _, body = post_json(base + "/v1/analyze", req)
+        solo = time.monotonic() - t0
+        check(status == 200, f"the slow request alone ({factor}x spanwise panels): {status} {body[:300]!r}")
+        if solo >= 1.5:
+            break
     expected = json.loads(body)
     check(solo > 0.8, f"the slow request takes only {solo:.2f} s: too quick to be in flight at SIGTERM")
 
@@ -359,7 +373,7 @@ def check_drain(port: int, mport: int, reference: dict) -> None:
     check(t_exit - t_kill <= drain_s, f"exit {t_exit - t_kill:.1f} s after SIGTERM, beyond the drain timeout {drain_s:g} s")
     check("draining" in logs, "no drain in the log")
     log(
-        f"   SIGTERM {t_kill - t_sent:.2f} s into a {solo:.1f} s request: answered 200 "
+        f"   SIGTERM {t_kill - t_sent:.2f} s into a {solo:.1f} s request ({factor}x spanwise panels): answered 200 "
         f"{result['t'] - t_kill:.2f} s later, exit 0 after {t_exit - t_kill:.2f} s (drain timeout {drain_s:g} s)"
     )
     podman("rm", SERVE, check_rc=False)
