@@ -100,7 +100,7 @@ def post_json(url: str, doc, accept: str = "application/json", timeout: float = 
     return http("POST", url, json.dumps(doc).encode(), {"content-type": "application/json", "accept": accept}, timeout)
 
 
-def wait_http(url: str, budget_s: float, want: int = 200) -> float:
+def wait_http(url: str, budget_s: float, want: int = 200, poll_s: float = 0.2) -> float:
     """Seconds until `url` answered `want`; fails after budget_s."""
     t0 = time.monotonic()
     last = "no answer"
@@ -112,7 +112,7 @@ def wait_http(url: str, budget_s: float, want: int = 200) -> float:
             last = f"{status} {body[:200]!r}"
         except (OSError, urllib.error.URLError) as e:
             last = str(e)
-        time.sleep(0.2)
+        time.sleep(poll_s)
     raise Failed(f"GET {url}: no {want} within {budget_s:g} s (last: {last})")
 
 
@@ -212,6 +212,9 @@ def sweep_request(reference: dict) -> dict:
 
 def run_service(port: int, mport: int) -> dict:
     remove_containers()
+    # Cold start: from `podman run` to the first 200 on /healthz through the
+    # published port (the image is local; nothing is pulled).
+    t_run = time.monotonic()
     podman(
         "run", "-d", "--name", SERVE,
         "--read-only", "--read-only-tmpfs=false", "--tmpfs", "/tmp:rw,size=16m,mode=1777",
@@ -220,6 +223,9 @@ def run_service(port: int, mport: int) -> dict:
         "-e", "SAILTRIM_WORKERS=2",
         IMAGE,
     )
+    t_started = time.monotonic() - t_run
+    cold = t_started + wait_http(f"http://127.0.0.1:{port}/healthz", 30, poll_s=0.02)
+    log(f"   cold start: `podman run -d` returned after {t_started:.2f} s, /healthz 200 after {cold:.2f} s")
     info = inspect(SERVE)
     check(info["HostConfig"].get("ReadonlyRootfs") is True, "the container's root filesystem is not read-only")
     uid, gid = proc_ids(info["State"]["Pid"])
