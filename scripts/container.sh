@@ -93,16 +93,22 @@ build_image() {
     local bin=$1 context="$OUT/context"
     containers_conf
     command -v "$PODMAN" >/dev/null || die "podman not found (Debian: apt-get install podman runc)"
+    # The image's whole file tree, copied in by one `COPY rootfs/ /` (a
+    # directory's contents are copied with their modes, so /tmp keeps 1777;
+    # a `COPY tmp/ /tmp/` would create /tmp as 0755, and podman gives a tmpfs
+    # on /tmp the mode of the image's /tmp, whatever `--tmpfs ...,mode=` says).
+    local root="$context/rootfs"
     rm -rf "$context"
-    mkdir -p "$context/etc" "$context/tmp"
-    chmod 1777 "$context/tmp"
-    install -m 0755 "$bin" "$context/sailtrim"
+    mkdir -p "$root/etc" "$root/tmp" "$root/usr/local/bin"
+    chmod 0755 "$root" "$root/etc" "$root/usr" "$root/usr/local" "$root/usr/local/bin"
+    chmod 1777 "$root/tmp"
+    install -m 0755 "$bin" "$root/usr/local/bin/sailtrim"
     # The users and groups of distroless' base image.
     printf '%s\n' 'root:x:0:0:root:/root:/sbin/nologin' \
         'nobody:x:65534:65534:nobody:/nonexistent:/sbin/nologin' \
-        'nonroot:x:65532:65532:nonroot:/home/nonroot:/sbin/nologin' >"$context/etc/passwd"
-    printf '%s\n' 'root:x:0:' 'nobody:x:65534:' 'nonroot:x:65532:' >"$context/etc/group"
-    chmod 0644 "$context/etc/passwd" "$context/etc/group"
+        'nonroot:x:65532:65532:nonroot:/home/nonroot:/sbin/nologin' >"$root/etc/passwd"
+    printf '%s\n' 'root:x:0:' 'nobody:x:65534:' 'nonroot:x:65532:' >"$root/etc/group"
+    chmod 0644 "$root/etc/passwd" "$root/etc/group"
     local revision created
     revision=$(git rev-parse HEAD 2>/dev/null || echo unknown)
     created=$(date -u +%Y-%m-%dT%H:%M:%SZ)
@@ -112,7 +118,7 @@ build_image() {
         --build-arg REVISION="$revision" \
         --build-arg CREATED="$created" \
         "$context" >/dev/null
-    echo "built $IMAGE ($(du -h "$context/sailtrim" | cut -f1) binary) from $bin" >&2
+    echo "built $IMAGE ($(du -h "$root/usr/local/bin/sailtrim" | cut -f1) binary) from $bin" >&2
 }
 
 case "${1:-all}" in

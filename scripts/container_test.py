@@ -182,7 +182,7 @@ def check_image() -> None:
     check(c.get("User") == f"{UID}:{UID}", f"image user {c.get('User')!r}, want {UID}:{UID}")
     check(c.get("Entrypoint") == [ENTRY], f"entrypoint {c.get('Entrypoint')}")
     check(c.get("Cmd") == ["serve"], f"cmd {c.get('Cmd')}")
-    hc = cfg.get("HealthCheck") or c.get("Healthcheck") or {}
+    hc = cfg.get("Healthcheck") or cfg.get("HealthCheck") or c.get("Healthcheck") or {}
     check(hc.get("Test") == ["CMD", ENTRY, "healthcheck"], f"image health check {hc} (built with --format docker?)")
     check(set(c.get("ExposedPorts", {})) == {"8080/tcp", "9090/tcp"}, f"exposed ports {c.get('ExposedPorts')}")
     check(c.get("StopSignal") in ("SIGTERM", "15", "TERM"), f"stop signal {c.get('StopSignal')}")
