@@ -335,15 +335,21 @@ def check_drain(port: int, mport: int, reference: dict) -> None:
     env = dict(e.split("=", 1) for e in inspect(SERVE)["Config"]["Env"])
     drain_s = float(env.get("SAILTRIM_DRAIN_TIMEOUT_S", "15"))
     # A request long enough to be caught in flight: finer lattices until one
-    # takes 1.5 s alone (within the 10 s deadline, the panel limit).
-    for factor in (4, 8, 12, 16):
-        req = slow_request(reference, factor)
+    # takes 1.5 s alone, or the next would pass the service's panel limit
+    # (SAILTRIM_MAX_PANELS; the reference has ~600 panels, the limit 4000).
+    found = None
+    for factor in (2, 3, 4, 5, 6, 7, 8):
+        cand = slow_request(reference, factor)
         t0 = time.monotonic()
-        status, _, body = post_json(base + "/v1/analyze", req)
-        solo = time.monotonic() - t0
-        check(status == 200, f"the slow request alone ({factor}x spanwise panels): {status} {body[:300]!r}")
-        if solo >= 1.5:
+        status, _, body = post_json(base + "/v1/analyze", cand)
+        took = time.monotonic() - t0
+        if status == 422 and b"more than the limit" in body and found is not None:
             break
+        check(status == 200, f"the slow request alone ({factor}x spanwise panels): {status} {body[:300]!r}")
+        found = (factor, cand, took, body)
+        if took >= 1.5:
+            break
+    factor, req, solo, body = found
     expected = json.loads(body)
     check(solo > 0.8, f"the slow request takes only {solo:.2f} s: too quick to be in flight at SIGTERM")
 
@@ -453,8 +459,14 @@ def check_kube_play(port0: int) -> None:
     t0 = time.monotonic()
     podman("kube", "play", str(play), timeout=180)
     try:
-        pod = dep["metadata"]["name"] + "-pod"
-        name = f"{pod}-{ctr['name']}"
+        # A Deployment's pod is <name>-pod-<replica> in podman 4.3 (<name>-pod
+        # in 4.0-4.2), its container <pod>-<container>.
+        names = podman("ps", "-a", "--format", "{{.Names}}").stdout.decode().split()
+        pattern = re.escape(dep["metadata"]["name"]) + r"-pod(-\d+)?-" + re.escape(ctr["name"])
+        found = [n for n in names if re.fullmatch(pattern, n)]
+        check(len(found) == 1, f"kube play: no single container named like {pattern!r} in {names}")
+        name = found[0]
+        pod = name[: -len(ctr["name"]) - 1]
 
         def probe_url(kind: str) -> str:
             probe = ctr.get(kind)
@@ -563,10 +575,52 @@ def check_job_shards(reference: dict) -> None:
     seen = [r["index"] for part in parts for r in part]
     check(sorted(seen) == list(range(n)) and len(set(seen)) == n, f"the shards' indices {seen} do not cover 0..{n - 1} once each")
     merged = sorted((r for part in parts for r in part), key=lambda r: r["index"])
-    check(merged == sorted(whole, key=lambda r: r["index"]), "the merged shards differ from the unsharded run")
+    # Equal up to the trim solver's round-off: a shard's first point starts its
+    # continuation from the base design, not from the point before it in the
+    # unsharded run, so Newton lands within ~1e-12 of the same trim, not on
+    # the same bits. Everything but floats (indices, errors, counts) exactly.
+    mismatch, worst = first_mismatch(merged, sorted(whole, key=lambda r: r["index"]))
+    check(mismatch is None, f"the merged shards differ from the unsharded run at {mismatch}")
     errors = [r["index"] for r in merged if r.get("error")]
     check(not errors, f"sweep points failed: {errors}")
-    log(f"   args {' '.join(shard_args(0))}: shards of {[len(p) for p in parts]} rows in {t_shards:.1f} s; merged = the unsharded {n} rows")
+    log(
+        f"   args {' '.join(shard_args(0))}: shards of {[len(p) for p in parts]} rows in {t_shards:.1f} s; "
+        f"merged = the unsharded {n} rows (largest relative difference {worst:.1e}, tolerance {REL_TOL:g})"
+    )
+
+
+REL_TOL = 1e-9
+
+
+def first_mismatch(a, b, path: str = "") -> tuple[str | None, float]:
+    """(where a and b first differ, or None; the largest relative difference
+    of their floats). Floats agree within REL_TOL (relative, 1e-12 absolute
+    near zero); all else exactly."""
+    if isinstance(a, bool) or isinstance(b, bool) or isinstance(a, str) or a is None:
+        return (None if a == b else f"{path or '/'}: {a!r} != {b!r}"), 0.0
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        if isinstance(a, int) and isinstance(b, int):
+            return (None if a == b else f"{path}: {a} != {b}"), 0.0
+        rel = abs(a - b) / max(abs(a), abs(b), 1e-300)
+        ok = abs(a - b) <= 1e-12 or rel <= REL_TOL
+        return (None if ok else f"{path}: {a!r} != {b!r} (relative {rel:.1e})"), rel
+    if isinstance(a, dict) and isinstance(b, dict):
+        if set(a) != set(b):
+            return f"{path or '/'}: keys {sorted(set(a) ^ set(b))}", 0.0
+        items = [(f"{path}/{k}", a[k], b[k]) for k in a]
+    elif isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            return f"{path or '/'}: {len(a)} != {len(b)} items", 0.0
+        items = [(f"{path}/{i}", x, y) for i, (x, y) in enumerate(zip(a, b))]
+    else:
+        return f"{path or '/'}: {type(a).__name__} != {type(b).__name__}", 0.0
+    worst = 0.0
+    for where, x, y in items:
+        m, w = first_mismatch(x, y, where)
+        if m is not None:
+            return m, w
+        worst = max(worst, w)
+    return None, worst
 
 
 def main() -> int:
