@@ -4,7 +4,7 @@
 # is pulled from an image registry.
 #
 #   bash scripts/container.sh                 # binary + image sailtrim:static
-#   bash scripts/container.sh binary          # only the binary; prints its path
+#   bash scripts/container.sh binary          # only the binary; prints its absolute path
 #   SAILTRIM_BIN=path bash scripts/container.sh   # image around that binary
 #   bash scripts/container.sh conf            # writes the containers.conf that
 #                                             # works here; prints its path
@@ -84,7 +84,7 @@ build_binary() {
     # RUSTFLAGS replaces, not extends, flags from elsewhere: keep the caller's.
     RUSTFLAGS="${RUSTFLAGS:+$RUSTFLAGS }-C target-feature=+crt-static" \
         cargo build --release --locked --quiet --target "$TARGET" --bin sailtrim >&2
-    local bin="target/$TARGET/release/sailtrim"
+    local bin="$PWD/target/$TARGET/release/sailtrim"
     check_static "$bin"
     printf '%s\n' "$bin"
 }
