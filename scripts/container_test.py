@@ -487,8 +487,8 @@ def check_kube_play(port0: int) -> None:
         info = inspect(name)
         hc = info["HostConfig"]
         sc = ctr.get("securityContext", {})
-        if sc.get("readOnlyRootFilesystem"):
-            check(hc.get("ReadonlyRootfs") is True, "kube play: the pod's root filesystem is not read-only")
+        check(sc.get("readOnlyRootFilesystem") is True, "the Deployment's container does not ask for readOnlyRootFilesystem")
+        check(hc.get("ReadonlyRootfs") is True, "kube play: the pod's root filesystem is not read-only")
         uid, _ = proc_ids(info["State"]["Pid"])
         want_uid = str(sc.get("runAsUser", pod_spec.get("securityContext", {}).get("runAsUser", UID)))
         check(set(uid) == {want_uid}, f"kube play: uid {uid}, want {want_uid}")
