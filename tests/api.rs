@@ -1577,6 +1577,11 @@ async fn inputs_whose_answers_are_not_numbers_are_422_at_the_field() {
     let tiny_sref = avl.replacen("6.0     1.0    6.0", "1e-320  1.0    6.0", 1);
     assert_ne!(tiny_sref, avl, "the edit applies");
     let tiny_bref = avl.replacen("6.0     1.0    6.0", "6.0     1.0    1e-320", 1);
+    // A CONTROL gain of 1e308 made every control derivative infinite (a 500).
+    let reference_avl =
+        include_str!("../crates/sailtrim-physics/tests/data/avl/sail_reference.avl");
+    let huge_gain = reference_avl.replacen("elevator   1.0", "elevator   1e308", 1);
+    assert_ne!(huge_gain, reference_avl, "the edit applies");
     let mut huge_cd0 = serde_json::to_value(sailtrim::reference::vlm_request()).unwrap();
     huge_cd0["geometry"]["parametric"]["wing"]["profile_polar"]["cd0"] = json!(1e308);
     let cases = [
@@ -1589,6 +1594,11 @@ async fn inputs_whose_answers_are_not_numbers_are_422_at_the_field() {
             json!({"geometry": {"avl": tiny_bref}, "condition": {"alpha_deg": 4.0}}),
             "/geometry/avl",
             "reference.span_m",
+        ),
+        (
+            json!({"geometry": {"avl": huge_gain}, "condition": {"alpha_deg": 4.0}}),
+            "/geometry/avl",
+            "line 41",
         ),
         (
             huge_cd0,

@@ -944,6 +944,9 @@ fn naca(line: Line<'_>, x1: f64, x2: f64) -> Result<Camber, AvlError> {
     Ok(Camber::Table(Arc::new(SlopeTable { x, slope })))
 }
 
+/// The largest `CONTROL` gain accepted, in either sense.
+const MAX_CONTROL_GAIN: f64 = 1.0e4;
+
 /// `CONTROL` data: a name and up to 6 numbers, defaults as in ainput.f
 /// (gain 1, Xhinge 0, hinge vector 0 0 0, SgnDup 1).
 fn control(line: Line<'_>) -> Result<SectionControl, AvlError> {
@@ -958,10 +961,23 @@ fn control(line: Line<'_>) -> Result<SectionControl, AvlError> {
     } else {
         Vec3::zeros()
     };
+    // Degrees of deflection per unit of the control variable: AVL's files
+    // use ±1 or a unit conversion (57.3); far beyond, the derivatives stop
+    // being numbers (a gain of 1e308 made every control derivative infinite).
+    let gain = get(0, 1.0);
+    if gain.abs() > MAX_CONTROL_GAIN {
+        return Err(AvlError::Expected {
+            line: line.number,
+            what: format!(
+                "a CONTROL gain within ±{MAX_CONTROL_GAIN} (degrees of deflection per unit of the control)"
+            ),
+            found: line.text.to_string(),
+        });
+    }
     Ok(SectionControl {
         name: name.to_string(),
         hinge_chord_fraction: get(1, 0.0),
-        gain: get(0, 1.0),
+        gain,
         hinge_axis: (axis != Vec3::zeros()).then_some(axis),
         duplicate_sign: get(5, 1.0),
     })
