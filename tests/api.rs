@@ -468,6 +468,78 @@ fn the_committed_openapi_document_is_the_generated_one() {
     );
 }
 
+/// Every `$ref` under `node` (recursively), with the JSON pointer of where it is.
+fn refs<'a>(node: &'a Value, at: &str, out: &mut Vec<(String, &'a str)>) {
+    match node {
+        Value::Object(m) => {
+            for (k, v) in m {
+                match (k.as_str(), v) {
+                    ("$ref", Value::String(target)) => out.push((at.to_string(), target)),
+                    _ => refs(
+                        v,
+                        &format!("{at}/{}", k.replace('~', "~0").replace('/', "~1")),
+                        out,
+                    ),
+                }
+            }
+        }
+        Value::Array(items) => {
+            for (i, v) in items.iter().enumerate() {
+                refs(v, &format!("{at}/{i}"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// The `$ref`s of `doc` that do not name something under its `components`
+/// (a reference outside the document, or to a component it lacks).
+fn dangling_refs(doc: &Value) -> Vec<String> {
+    let mut all = Vec::new();
+    refs(doc, "", &mut all);
+    all.into_iter()
+        .filter(|(_, target)| {
+            !(target.starts_with("#/components/")
+                && target
+                    .strip_prefix('#')
+                    .and_then(|pointer| doc.pointer(pointer))
+                    .is_some())
+        })
+        .map(|(at, target)| format!("{at} -> {target}"))
+        .collect()
+}
+
+#[test]
+fn every_ref_of_the_contract_names_one_of_its_components() {
+    for (name, text) in [
+        (
+            "the committed document",
+            include_str!("../openapi/openapi.json").to_string(),
+        ),
+        (
+            "the generated document",
+            sailtrim::api::openapi::document_json(),
+        ),
+    ] {
+        let doc: Value = serde_json::from_str(&text).expect("JSON");
+        let dangling = dangling_refs(&doc);
+        assert!(
+            dangling.is_empty(),
+            "{name} refers to what it does not define: {dangling:#?}"
+        );
+    }
+    // The walk itself finds what it should: a reference to a missing schema.
+    let broken = json!({
+        "paths": {"/x": {"get": {"parameters": [{"schema": {"$ref": "#/components/schemas/Missing"}}]}}},
+        "components": {"schemas": {"Here": {"type": "string"}}},
+        "other": {"$ref": "#/components/schemas/Here"},
+    });
+    assert_eq!(
+        dangling_refs(&broken),
+        ["/paths/~1x/get/parameters/0/schema -> #/components/schemas/Missing"]
+    );
+}
+
 /// Every property of `schema` (recursively) that has neither a description
 /// nor a `$ref` (whose schema documents itself), by path.
 fn undocumented(schema: &Value, path: &str, out: &mut Vec<String>) {

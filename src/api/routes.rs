@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::AppState;
 use super::extract::{JsonBody, QueryParams};
+use super::openapi::{QueryProblems, SolveProblems};
 use super::pool::PoolError;
 use super::problem::Problem;
 use crate::reference;
@@ -66,12 +67,7 @@ where
     request_body(content = AnalysisRequest, description = "A design candidate", example = json!(crate::reference::analysis_request())),
     responses(
         (status = 200, description = "The equilibrium", body = AnalysisResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request, or no equilibrium (with diagnostics)", body = Problem, content_type = "application/problem+json"),
-        (status = 503, description = "Overloaded: retry after `Retry-After` seconds", body = Problem, content_type = "application/problem+json"),
-        (status = 504, description = "The solve passed the service's deadline", body = Problem, content_type = "application/problem+json"),
+        SolveProblems,
     )
 )]
 pub async fn analyze(
@@ -116,13 +112,13 @@ pub struct SimulateQuery {
     params(SimulateQuery),
     request_body(content = SimulateRequest, description = "A design candidate and the motion to simulate", example = json!(crate::reference::simulate_request())),
     responses(
-        (status = 200, description = "States over time (JSON; CSV or SVG with `format`)", body = SimulateResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request, or no equilibrium (with diagnostics)", body = Problem, content_type = "application/problem+json"),
-        (status = 503, description = "Overloaded", body = Problem, content_type = "application/problem+json"),
-        (status = 504, description = "The solve or the integration passed the service's deadline", body = Problem, content_type = "application/problem+json"),
+        (status = 200, description = "States over time: JSON, or with `format` a CSV table or an SVG plot",
+            content(
+                (SimulateResponse = "application/json"),
+                (String = "text/csv"),
+                (String = "image/svg+xml"),
+            )),
+        SolveProblems,
     )
 )]
 pub async fn simulate(
@@ -161,12 +157,7 @@ pub async fn simulate(
     request_body(content = VlmRequest, description = "A geometry and a flow condition", example = json!(crate::reference::vlm_request())),
     responses(
         (status = 200, description = "Coefficients, derivatives and span loading", body = VlmResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request", body = Problem, content_type = "application/problem+json"),
-        (status = 503, description = "Overloaded", body = Problem, content_type = "application/problem+json"),
-        (status = 504, description = "Deadline exceeded", body = Problem, content_type = "application/problem+json"),
+        SolveProblems,
     )
 )]
 pub async fn aero(
@@ -187,12 +178,7 @@ pub async fn aero(
     request_body(content = AnalysisRequest, description = "A design candidate", example = json!(crate::reference::analysis_request())),
     responses(
         (status = 200, description = "Closed-form estimate", body = EstimateResponse),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request, or no equilibrium (with diagnostics)", body = Problem, content_type = "application/problem+json"),
-        (status = 503, description = "Overloaded", body = Problem, content_type = "application/problem+json"),
-        (status = 504, description = "Deadline exceeded", body = Problem, content_type = "application/problem+json"),
+        SolveProblems,
     )
 )]
 pub async fn estimate(
@@ -221,7 +207,7 @@ pub struct AtmosphereQuery {
     params(AtmosphereQuery),
     responses(
         (status = 200, description = "Properties at the altitude", body = AtmosphereResponse),
-        (status = 422, description = "Missing or invalid altitude", body = Problem, content_type = "application/problem+json"),
+        QueryProblems,
     )
 )]
 pub async fn atmosphere_at(

@@ -141,11 +141,7 @@ impl Delivery {
                 (SweepResponse = "application/json"),
                 (SweepResult = "application/x-ndjson"),
             )),
-        (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid sweep: the base, a pointer, or too many points", body = Problem, content_type = "application/problem+json"),
-        (status = 503, description = "Overloaded: retry after `Retry-After` seconds", body = Problem, content_type = "application/problem+json"),
+        super::openapi::SweepProblems,
     )
 )]
 pub async fn sweep(

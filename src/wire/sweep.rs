@@ -45,7 +45,7 @@ pub struct Candidate {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
     /// JSON pointer into the request → value to put there.
-    #[schema(value_type = Object)]
+    #[schema(value_type = std::collections::BTreeMap<String, Value>)]
     pub set: Map<String, Value>,
 }
 
@@ -56,7 +56,7 @@ pub struct GridAxis {
     /// JSON pointer into the request, e.g. `/control/value` or `/sail/mass_kg`.
     pub pointer: String,
     /// The values the axis takes, in order.
-    #[schema(value_type = Vec<Object>)]
+    #[schema(value_type = Vec<Value>)]
     pub values: Vec<Value>,
 }
 
@@ -503,7 +503,7 @@ pub struct SweepResult {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub candidate: Option<String>,
     /// JSON pointer → value of everything this point sets.
-    #[schema(value_type = Object)]
+    #[schema(value_type = std::collections::BTreeMap<String, Value>)]
     pub coordinates: Map<String, Value>,
     /// The analysis (`output: full`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
