@@ -1,0 +1,230 @@
+from http import HTTPStatus
+from typing import Any
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.problem import Problem
+from ...models.simulate_request import SimulateRequest
+from ...models.simulate_response import SimulateResponse
+from ...models.simulation_format import SimulationFormat
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    *,
+    body: SimulateRequest,
+    format_: SimulationFormat | Unset = UNSET,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    params: dict[str, Any] = {}
+
+    json_format_: str | Unset = UNSET
+    if not isinstance(format_, Unset):
+        json_format_ = format_.value
+
+    params["format"] = json_format_
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/simulate",
+        "params": params,
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | SimulateResponse | None:
+    if response.status_code == 200:
+        response_200 = SimulateResponse.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 400:
+        response_400 = Problem.from_dict(response.json())
+
+        return response_400
+
+    if response.status_code == 408:
+        response_408 = Problem.from_dict(response.json())
+
+        return response_408
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
+    if response.status_code == 415:
+        response_415 = Problem.from_dict(response.json())
+
+        return response_415
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = Problem.from_dict(response.json())
+
+        return response_503
+
+    if response.status_code == 504:
+        response_504 = Problem.from_dict(response.json())
+
+        return response_504
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | SimulateResponse]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SimulateRequest,
+    format_: SimulationFormat | Unset = UNSET,
+) -> Response[Problem | SimulateResponse]:
+    """Nonlinear simulation about the trim: a perturbation (along a mode, or of named states) or a gust,
+    states over time.
+
+    Args:
+        format_ (SimulationFormat | Unset): The output format of `/v1/simulate`.
+        body (SimulateRequest): A nonlinear simulation about the trim of a design candidate.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | SimulateResponse]
+    """
+
+    kwargs = _get_kwargs(
+        body=body,
+        format_=format_,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SimulateRequest,
+    format_: SimulationFormat | Unset = UNSET,
+) -> Problem | SimulateResponse | None:
+    """Nonlinear simulation about the trim: a perturbation (along a mode, or of named states) or a gust,
+    states over time.
+
+    Args:
+        format_ (SimulationFormat | Unset): The output format of `/v1/simulate`.
+        body (SimulateRequest): A nonlinear simulation about the trim of a design candidate.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | SimulateResponse
+    """
+
+    return sync_detailed(
+        client=client,
+        body=body,
+        format_=format_,
+    ).parsed
+
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SimulateRequest,
+    format_: SimulationFormat | Unset = UNSET,
+) -> Response[Problem | SimulateResponse]:
+    """Nonlinear simulation about the trim: a perturbation (along a mode, or of named states) or a gust,
+    states over time.
+
+    Args:
+        format_ (SimulationFormat | Unset): The output format of `/v1/simulate`.
+        body (SimulateRequest): A nonlinear simulation about the trim of a design candidate.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | SimulateResponse]
+    """
+
+    kwargs = _get_kwargs(
+        body=body,
+        format_=format_,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SimulateRequest,
+    format_: SimulationFormat | Unset = UNSET,
+) -> Problem | SimulateResponse | None:
+    """Nonlinear simulation about the trim: a perturbation (along a mode, or of named states) or a gust,
+    states over time.
+
+    Args:
+        format_ (SimulationFormat | Unset): The output format of `/v1/simulate`.
+        body (SimulateRequest): A nonlinear simulation about the trim of a design candidate.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | SimulateResponse
+    """
+
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+            format_=format_,
+        )
+    ).parsed
