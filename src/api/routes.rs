@@ -11,7 +11,6 @@ use serde::{Deserialize, Serialize};
 
 use super::AppState;
 use super::extract::{JsonBody, QueryParams};
-use super::openapi::{QueryProblems, SolveProblems};
 use super::pool::PoolError;
 use super::problem::Problem;
 use crate::reference;
@@ -67,7 +66,7 @@ where
     request_body(content = AnalysisRequest, description = "A design candidate", example = json!(crate::reference::analysis_request())),
     responses(
         (status = 200, description = "The equilibrium", body = AnalysisResponse),
-        SolveProblems,
+        super::openapi::SolveProblems,
     )
 )]
 pub async fn analyze(
@@ -118,7 +117,7 @@ pub struct SimulateQuery {
                 (String = "text/csv"),
                 (String = "image/svg+xml"),
             )),
-        SolveProblems,
+        super::openapi::SolveProblems,
     )
 )]
 pub async fn simulate(
@@ -157,7 +156,7 @@ pub async fn simulate(
     request_body(content = VlmRequest, description = "A geometry and a flow condition", example = json!(crate::reference::vlm_request())),
     responses(
         (status = 200, description = "Coefficients, derivatives and span loading", body = VlmResponse),
-        SolveProblems,
+        super::openapi::SolveProblems,
     )
 )]
 pub async fn aero(
@@ -178,7 +177,7 @@ pub async fn aero(
     request_body(content = AnalysisRequest, description = "A design candidate", example = json!(crate::reference::analysis_request())),
     responses(
         (status = 200, description = "Closed-form estimate", body = EstimateResponse),
-        SolveProblems,
+        super::openapi::SolveProblems,
     )
 )]
 pub async fn estimate(
@@ -207,7 +206,7 @@ pub struct AtmosphereQuery {
     params(AtmosphereQuery),
     responses(
         (status = 200, description = "Properties at the altitude", body = AtmosphereResponse),
-        QueryProblems,
+        super::openapi::QueryProblems,
     )
 )]
 pub async fn atmosphere_at(
