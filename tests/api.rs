@@ -474,7 +474,7 @@ fn refs<'a>(node: &'a Value, at: &str, out: &mut Vec<(String, &'a str)>) {
         Value::Object(m) => {
             for (k, v) in m {
                 match (k.as_str(), v) {
-                    ("$ref", Value::String(target)) => out.push((at.to_string(), target)),
+                    ("$ref", Value::String(target)) => out.push((at.to_string(), target.as_str())),
                     _ => refs(
                         v,
                         &format!("{at}/{}", k.replace('~', "~0").replace('/', "~1")),
