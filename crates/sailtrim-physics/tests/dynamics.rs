@@ -10,7 +10,7 @@
 use nalgebra::{Complex, DMatrix, DVector};
 use sailtrim_physics::Vec3;
 use sailtrim_physics::dynamics::{
-    self, BalloonMotion, Dynamics, DynamicsError, DynamicsOptions, ForceSwitches,
+    self, BalloonMotion, Dynamics, DynamicsError, DynamicsInput, DynamicsOptions, ForceSwitches,
     FreeFlightCondition, Inertia, InertiaInput, InertiaSource, Modes, OperatingPoint, Perturbation,
     SimulationInput, parse_avl_mass,
 };
@@ -605,25 +605,56 @@ fn bad_inertia_and_simulation_inputs_are_typed_errors() {
         &DynamicsOptions::default(),
     )
     .unwrap();
-    for input in [
-        SimulationInput {
-            time_step_s: 0.0,
-            ..SimulationInput::default()
-        },
-        SimulationInput {
-            duration_s: 1e9,
-            ..SimulationInput::default()
-        },
-        SimulationInput {
-            perturbation: Perturbation::States(vec![("no_such_state".into(), 1.0)]),
-            ..SimulationInput::default()
-        },
+    for (input, blamed) in [
+        (
+            SimulationInput {
+                time_step_s: 0.0,
+                ..SimulationInput::default()
+            },
+            DynamicsInput::SimulationTimeStep,
+        ),
+        (
+            SimulationInput {
+                duration_s: 1e9,
+                ..SimulationInput::default()
+            },
+            DynamicsInput::SimulationTimeStep,
+        ),
+        (
+            SimulationInput {
+                output_interval_s: f64::NAN,
+                ..SimulationInput::default()
+            },
+            DynamicsInput::SimulationOutputInterval,
+        ),
+        (
+            SimulationInput {
+                perturbation: Perturbation::States(vec![("no_such_state".into(), 1.0)]),
+                ..SimulationInput::default()
+            },
+            DynamicsInput::PerturbationState("no_such_state".into()),
+        ),
+        (
+            SimulationInput {
+                perturbation: Perturbation::Mode {
+                    mode: 999,
+                    amplitude_rad: 0.01,
+                },
+                ..SimulationInput::default()
+            },
+            DynamicsInput::PerturbationMode,
+        ),
     ] {
-        assert!(matches!(
-            d.simulate(&input),
-            Err(DynamicsError::Invalid { .. })
-        ));
+        match d.simulate(&input) {
+            Err(DynamicsError::Invalid(e)) => assert_eq!(e.input, blamed, "{e}"),
+            other => panic!("expected {blamed:?} to be blamed, got {other:?}"),
+        }
     }
+    // A state of the wrong size is the caller's program error, typed apart.
+    assert!(matches!(
+        d.derivative(&[0.0; 3], sailtrim_physics::Vec3::zeros()),
+        Err(DynamicsError::StateLength { given: 3, .. })
+    ));
     let late = SimulationInput {
         deadline: Some(std::time::Instant::now()),
         ..SimulationInput::default()

@@ -5,6 +5,7 @@ mod common;
 
 mod atmosphere;
 mod avl_import;
+mod avl_modes;
 mod closed_form;
 mod dynamics;
 mod equilibrium;

@@ -7,8 +7,13 @@
 //!   CM, with AVL's sign convention for the products: `Ixy = ∫x·y dm`, so the
 //!   tensor is `[[Ixx, −Ixy, −Ixz], [−Ixy, Iyy, −Iyz], [−Ixz, −Iyz, Izz]]`;
 //! - the text of an AVL `.mass` file, summed as AVL's `MASGET` (amass.f)
-//!   does: `Lunit`/`Munit`/`Tunit` lines scale lengths, masses and (with
-//!   them) inertias to SI; `g =` and `rho =` lines are read and returned;
+//!   does: `Lunit = 0.0254 m` says one file length is 0.0254 of the named
+//!   unit (likewise `Munit`, `Tunit`); masses, positions and inertias are
+//!   scaled by them, and `g =` and `rho =` are in the *named* units, as AVL
+//!   reads them (not scaled by `Lunit`). The names (m, cm, mm, km, in, ft,
+//!   yd; kg, g, slug, lbm; s, ms, min) convert the result to SI, and
+//!   [`AvlMass::length_unit_m`] is the file length in metres, by which the
+//!   geometry of the AVL file (written in the same lengths) is scaled;
 //!   `*` and `+` lines set per-column multipliers and adders for the rows
 //!   after them; each data row is `mass x y z [Ixx Iyy Izz [Ixy Ixz Iyz]]`
 //!   (the item's own inertia about its own centre), and the rows add up by
@@ -67,10 +72,13 @@ pub enum InertiaInput {
 #[derive(Debug, Clone, PartialEq)]
 pub struct AvlMass {
     pub inertia: Inertia,
-    /// `g` of the file, m/s² (AVL's default 1 in file units when absent).
+    /// `g` of the file, m/s² (AVL's default 1 in the named units when absent).
     pub gravity_mps2: f64,
-    /// `rho` of the file, kg/m³ (AVL's default 1 in file units when absent).
+    /// `rho` of the file, kg/m³ (AVL's default 1 in the named units when absent).
     pub density_kg_m3: f64,
+    /// One length of the file (and of its AVL geometry) in metres: `Lunit`
+    /// times its unit's metres (1 when absent).
+    pub length_unit_m: f64,
     /// Number of data rows summed.
     pub rows: usize,
 }
@@ -200,7 +208,9 @@ pub fn planform_estimate(lattice: &Lattice, mass_kg: f64, center_of_mass_m: Vec3
 pub fn parse_avl_mass(text: &str) -> Result<AvlMass, InertiaError> {
     let mut fac = [1.0; 10];
     let mut add = [0.0; 10];
-    let (mut unit_l, mut unit_m, mut unit_t) = (1.0, 1.0, 1.0);
+    let (mut unit_l, mut unit_m) = (1.0, 1.0);
+    // The SI value of each named unit (m, kg, s when unnamed).
+    let (mut name_l, mut name_m, mut name_t) = (1.0, 1.0, 1.0);
     let (mut gee, mut rho) = (1.0, 1.0);
     let mut s_m = 0.0;
     let mut s_x = Vec3::zeros();
@@ -236,19 +246,35 @@ pub fn parse_avl_mass(text: &str) -> Result<AvlMass, InertiaError> {
         }
         if let Some(eq) = body.find('=') {
             let key = body[..eq].trim();
-            let value = body[eq + 1..]
-                .split_whitespace()
+            let mut words = body[eq + 1..].split_whitespace();
+            let value = words
                 .next()
                 .ok_or_else(|| err(format!("no value after \"{key} =\"")))
                 .and_then(|v| number(v).map_err(err))?;
+            let mut unit = |table: &[(&str, f64)], what: &str| match words.next() {
+                None => Ok(1.0),
+                Some(name) => table
+                    .iter()
+                    .find(|(n, _)| *n == name)
+                    .map(|(_, si)| *si)
+                    .ok_or_else(|| {
+                        err(format!(
+                            "unknown {what} unit \"{name}\" (known: {})",
+                            table.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+                        ))
+                    }),
+            };
             // AVL matches these keys as substrings of the text before "=",
             // in this order (MASGET); "g" last but one, as there.
             if key.contains("Lunit") {
                 unit_l = value;
+                name_l = unit(LENGTH_UNITS, "length")?;
             } else if key.contains("Munit") {
                 unit_m = value;
+                name_m = unit(MASS_UNITS, "mass")?;
             } else if key.contains("Tunit") {
-                unit_t = value;
+                // Its value scales no data of the file.
+                name_t = unit(TIME_UNITS, "time")?;
             } else if key.contains('g') {
                 gee = value;
             } else if key.contains("rho") {
@@ -295,19 +321,45 @@ pub fn parse_avl_mass(text: &str) -> Result<AvlMass, InertiaError> {
         s_i[4] + c[(0, 2)],
         s_i[5] + c[(1, 2)],
     ];
-    let inertia_unit = unit_m * unit_l * unit_l;
+    // AVL scales the file's data by the unit values into the named units;
+    // `g` and `rho` are already in the named units.
+    let length_unit_m = unit_l * name_l;
+    let mass_unit_kg = unit_m * name_m;
+    let inertia_unit = mass_unit_kg * length_unit_m * length_unit_m;
     Ok(AvlMass {
         inertia: Inertia {
-            mass_kg: s_m * unit_m,
-            center_of_mass_m: cg * unit_l,
+            mass_kg: s_m * mass_unit_kg,
+            center_of_mass_m: cg * length_unit_m,
             components_kg_m2: i.map(|x| x * inertia_unit),
             source: InertiaSource::AvlMassFile,
         },
-        gravity_mps2: gee * unit_l / (unit_t * unit_t),
-        density_kg_m3: rho * unit_m / unit_l.powi(3),
+        gravity_mps2: gee * name_l / (name_t * name_t),
+        density_kg_m3: rho * name_m / name_l.powi(3),
+        length_unit_m,
         rows,
     })
 }
+
+/// Length units an AVL mass file may name, in metres.
+const LENGTH_UNITS: &[(&str, f64)] = &[
+    ("m", 1.0),
+    ("cm", 0.01),
+    ("mm", 0.001),
+    ("km", 1000.0),
+    ("in", 0.0254),
+    ("ft", 0.3048),
+    ("yd", 0.9144),
+];
+/// Mass units an AVL mass file may name, in kilograms.
+const MASS_UNITS: &[(&str, f64)] = &[
+    ("kg", 1.0),
+    ("g", 0.001),
+    ("slug", 14.593_902_937_206_364),
+    ("lbm", 0.453_592_37),
+    ("lb", 0.453_592_37),
+];
+/// Time units an AVL mass file may name, in seconds.
+const TIME_UNITS: &[(&str, f64)] = &[("s", 1.0), ("ms", 0.001), ("min", 60.0)];
 
 fn number(s: &str) -> Result<f64, String> {
     s.replace(['D', 'd'], "e")

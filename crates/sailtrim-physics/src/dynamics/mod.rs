@@ -29,6 +29,7 @@
 //! altogether (it would only add two zeros).
 
 pub mod cable;
+mod error;
 pub mod inertia;
 mod linear;
 pub mod model;
@@ -36,47 +37,15 @@ mod simulate;
 
 use nalgebra::{Complex, DMatrix, DVector, Matrix3};
 
+pub use error::{Chart, DynamicsError, DynamicsInput, InvalidDynamicsInput};
 pub use inertia::{AvlMass, Inertia, InertiaError, InertiaInput, InertiaSource, parse_avl_mass};
 pub use model::{ForceSwitches, Outputs, RateDerivatives};
 pub use simulate::{Gust, GustSample, Perturbation, Sample, SimulationInput, Trajectory};
 
-use crate::atmosphere::AtmosphereError;
 use crate::equilibrium::{Equilibrium, Input, InvalidInput, Problem, SailAero};
 use crate::frames::{Rotation, geometry_to_body};
 use crate::vector::{Vec2, Vec3};
 use model::{Air, BalloonBody, Configuration, FreeFlight, Model, SailRigidBody, Tether};
-
-/// Why no modes or trajectory are returned.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum DynamicsError {
-    #[error("inertia: {0}")]
-    Inertia(#[from] InertiaError),
-    /// The problem's inertia input breaks a rule (see [`resolve_inertia`]).
-    #[error(transparent)]
-    Input(InvalidInput),
-    #[error("atmosphere: {0}")]
-    Atmosphere(#[from] AtmosphereError),
-    #[error("the aerodynamic model failed: {0}")]
-    Aero(String),
-    #[error("{field}: {reason}")]
-    Invalid { field: &'static str, reason: String },
-    #[error(
-        "the operating point is not an equilibrium of the dynamics: residual acceleration {residual_mps2:e} m/s²"
-    )]
-    NotAnEquilibrium { residual_mps2: f64 },
-    #[error("the sail meets no relative wind")]
-    NoAirspeed,
-    #[error("the eigenvalues of the state matrix did not converge")]
-    EigenvaluesNotConverged,
-    #[error("the motion left the model's coordinates: {0}")]
-    LeftChart(String),
-    #[error("the simulation ran past its deadline at t = {time_s:.3} s")]
-    DeadlineExceeded { time_s: f64 },
-    #[error("the tether's cable: {0}")]
-    Cable(String),
-    #[error("the level-flight trim did not converge (residual {residual:e})")]
-    TrimFailed { residual: f64 },
-}
 
 /// Whether the balloon moves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -322,7 +291,7 @@ fn rigid_body(
     let inertia_body = inertia.tensor_body();
     let inertia_body_inv = inertia_body
         .try_inverse()
-        .ok_or_else(|| InertiaError::NotPhysical("the tensor is singular".into()))?;
+        .ok_or(DynamicsError::SingularInertia)?;
     let cm = inertia.center_of_mass_m;
     let reference = match aero {
         SailAero::Lattice(l) => l.system.lattice().reference.point_m,
@@ -369,10 +338,11 @@ impl<'a> Dynamics<'a> {
         let inertia = resolve_inertia(problem, inertia).map_err(DynamicsError::Input)?;
         let c_a = options.balloon_added_mass_coefficient;
         if !(c_a.is_finite() && c_a >= 0.0) {
-            return Err(DynamicsError::Invalid {
-                field: "balloon_added_mass_coefficient",
-                reason: format!("must be a non-negative number, got {c_a}"),
-            });
+            return Err(InvalidDynamicsInput::new(
+                DynamicsInput::BalloonAddedMassCoefficient,
+                format!("must be a non-negative number, got {c_a}"),
+            )
+            .into());
         }
         let body = rigid_body(&problem.aero, &inertia, problem.sail.tether_point_m)?;
         let rho_b = crate::atmosphere::us76(point.balloon_altitude_m)?.density_kg_m3;
@@ -398,9 +368,7 @@ impl<'a> Dynamics<'a> {
                     wind: &problem.wind,
                     gravity: &problem.gravity,
                 };
-                let law = line
-                    .law()
-                    .map_err(|e| DynamicsError::Cable(e.to_string()))?;
+                let law = line.law()?;
                 // The model's direction runs from the balloon to the attachment.
                 u0 = -law.chord0_m.normalize();
                 length_m = law.chord0_m.norm();
@@ -494,9 +462,9 @@ impl<'a> Dynamics<'a> {
         gust_mps: Vec3,
     ) -> Result<(Vec<f64>, Outputs), DynamicsError> {
         if x.len() != self.model.state_count() {
-            return Err(DynamicsError::Invalid {
-                field: "state",
-                reason: format!("{} values for {} states", x.len(), self.model.state_count()),
+            return Err(DynamicsError::StateLength {
+                given: x.len(),
+                expected: self.model.state_count(),
             });
         }
         let (dx, out) = self
@@ -514,20 +482,18 @@ impl<'a> Dynamics<'a> {
             Perturbation::States(list) => {
                 let mut x = DVector::zeros(n);
                 for (name, value) in list {
+                    let state = || DynamicsInput::PerturbationState(name.clone());
                     let i = names.iter().position(|s| s.0 == name).ok_or_else(|| {
-                        DynamicsError::Invalid {
-                            field: "perturbation",
-                            reason: format!(
+                        InvalidDynamicsInput::new(
+                            state(),
+                            format!(
                                 "no state named \"{name}\"; the states are: {}",
                                 names.iter().map(|s| s.0).collect::<Vec<_>>().join(", ")
                             ),
-                        }
+                        )
                     })?;
                     if !value.is_finite() {
-                        return Err(DynamicsError::Invalid {
-                            field: "perturbation",
-                            reason: format!("{name} must be finite"),
-                        });
+                        return Err(InvalidDynamicsInput::new(state(), "must be finite").into());
                     }
                     x[i] = *value;
                 }
@@ -538,13 +504,12 @@ impl<'a> Dynamics<'a> {
                 amplitude_rad,
             } => {
                 let modes = self.modes()?;
-                let m = modes
-                    .modes
-                    .get(*mode)
-                    .ok_or_else(|| DynamicsError::Invalid {
-                        field: "perturbation.mode",
-                        reason: format!("there are {} modes, got index {mode}", modes.modes.len()),
-                    })?;
+                let m = modes.modes.get(*mode).ok_or_else(|| {
+                    InvalidDynamicsInput::new(
+                        DynamicsInput::PerturbationMode,
+                        format!("there are {} modes, got index {mode}", modes.modes.len()),
+                    )
+                })?;
                 mode_perturbation(m, names, *amplitude_rad)?
             }
         };
@@ -569,10 +534,11 @@ pub fn mode_perturbation(
     amplitude_rad: f64,
 ) -> Result<DVector<f64>, DynamicsError> {
     if !amplitude_rad.is_finite() {
-        return Err(DynamicsError::Invalid {
-            field: "perturbation.amplitude",
-            reason: "must be finite".into(),
-        });
+        return Err(InvalidDynamicsInput::new(
+            DynamicsInput::PerturbationAmplitude,
+            "must be finite",
+        )
+        .into());
     }
     let re: Vec<f64> = mode.eigenvector.iter().map(|c| c.re).collect();
     let largest = names
@@ -582,10 +548,11 @@ pub fn mode_perturbation(
         .map(|(_, v)| v.abs())
         .fold(0.0, f64::max);
     if largest <= 0.0 {
-        return Err(DynamicsError::Invalid {
-            field: "perturbation.mode",
-            reason: "the mode moves no angle".into(),
-        });
+        return Err(InvalidDynamicsInput::new(
+            DynamicsInput::PerturbationMode,
+            "the mode moves no angle",
+        )
+        .into());
     }
     Ok(DVector::from_vec(re) * (amplitude_rad / largest))
 }
@@ -622,6 +589,25 @@ pub struct FreeFlightCondition {
     pub altitude_m: f64,
 }
 
+impl FreeFlightCondition {
+    /// Checks that the airspeed, density and gravity are positive numbers.
+    pub fn check(&self) -> Result<(), InvalidDynamicsInput> {
+        for (value, input) in [
+            (self.airspeed_mps, DynamicsInput::FreeFlightAirspeed),
+            (self.density_kg_m3, DynamicsInput::FreeFlightDensity),
+            (self.gravity_mps2, DynamicsInput::FreeFlightGravity),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(InvalidDynamicsInput::new(
+                    input,
+                    format!("must be a positive number, got {value}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Free-flight modes and the trim they are about.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FreeFlightModes {
@@ -641,6 +627,7 @@ pub fn free_flight_modes(
     condition: &FreeFlightCondition,
     options: &DynamicsOptions,
 ) -> Result<FreeFlightModes, DynamicsError> {
+    condition.check()?;
     inertia.validate()?;
     let body = rigid_body(aero, inertia, inertia.center_of_mass_m)?;
     let attitude = |alpha: f64| {

@@ -59,7 +59,7 @@
 
 use nalgebra::{DVector, Matrix3};
 
-use super::DynamicsError;
+use super::{Chart, DynamicsError};
 use crate::atmosphere::{GravityModel, us76};
 use crate::equilibrium::SailAero;
 use crate::frames::{Rotation, geometry_to_body};
@@ -360,11 +360,28 @@ impl Model<'_> {
         outputs.alpha_rad = alpha;
         outputs.beta_rad = beta;
         outputs.dynamic_pressure_pa = q;
+        // The header parasite drag (AVL's CDp), as AVL's eigenmode analysis
+        // applies it (aero.f AERO with XYZREF at the CG, amode.f): along the
+        // air velocity at the centre of mass, with no moment about it.
+        let air_cm = self.frame_velocity() + cm_velocity - self.wind_at(h, gust);
+        let parasite = -air_cm * (0.5 * rho * air_cm.norm() * self.parasite_area_m2());
         Ok(SailLoads {
-            force_enu_n: weight + body_to_enu * (geometry_to_body(force_g) * q),
+            force_enu_n: weight + parasite + body_to_enu * (geometry_to_body(force_g) * q),
             moment_body_nm: geometry_to_body(moment_g) * q,
             outputs,
         })
+    }
+
+    /// `S·CDp` of the lattice's header parasite drag, m² (0 for the
+    /// derivative model, whose coefficients hold their own drag).
+    fn parasite_area_m2(&self) -> f64 {
+        match self.aero {
+            SailAero::Lattice(l) => {
+                let r = &l.system.lattice().reference;
+                r.area_m2 * r.cd_parasite
+            }
+            SailAero::Derivatives(_) => 0.0,
+        }
     }
 
     /// Force and moment about the CM per unit q, geometry axes, at (α, β)
@@ -375,30 +392,32 @@ impl Model<'_> {
         beta: f64,
         rates: [f64; 3],
     ) -> Result<(Vec3, Vec3), DynamicsError> {
-        let aero_err = |e: crate::vlm::VlmError| DynamicsError::Aero(e.to_string());
         match self.aero {
             SailAero::Lattice(l) => {
                 let mut c = l.condition(alpha, beta, self.elevator_rad);
                 c.roll_rate = rates[0];
                 c.pitch_rate = rates[1];
                 c.yaw_rate = rates[2];
-                let r = l.system.evaluate(&c).map_err(aero_err)?;
+                let r = l.system.evaluate(&c)?;
                 let reference = l.system.lattice().reference.point_m;
                 let loads = &r.loads;
                 let moment = loads.moment_per_q_m3
                     + (reference - self.sail.center_of_mass_m).cross(&loads.applied_force_per_q_m2);
+                // Without the parasite drag, which `sail_loads` adds at the
+                // centre of mass (the lattice adds it along the freestream
+                // at its reference point).
                 let force = if self.switches.near_field_forces {
                     loads.applied_force_per_q_m2
                 } else {
-                    loads.force_per_q_m2
+                    let (sa, ca) = alpha.sin_cos();
+                    let (sb, cb) = beta.sin_cos();
+                    let freestream = Vec3::new(ca * cb, -sb, sa * cb);
+                    loads.force_per_q_m2 - freestream * self.parasite_area_m2()
                 };
                 Ok((force, moment))
             }
             SailAero::Derivatives(d) => {
-                let l = self
-                    .aero
-                    .loads(alpha, beta, self.elevator_rad)
-                    .map_err(aero_err)?;
+                let l = self.aero.loads(alpha, beta, self.elevator_rad)?;
                 let k = &self.rates;
                 let [p, q, r] = rates;
                 let dcl = k.cl_p * p + k.cl_q * q + k.cl_r * r;
@@ -429,17 +448,13 @@ impl Model<'_> {
         let n = s.norm();
         let u = s / n;
         if u.dot(&tether.direction0) < 0.05 {
-            return Err(DynamicsError::LeftChart(
-                "the tether swung more than 87° from its trim direction".into(),
-            ));
+            return Err(DynamicsError::left_chart(Chart::TetherSwung));
         }
         let sd = tether.along_wind * x[8] + tether.across_wind * x[9];
         let ud = (sd - u * u.dot(&sd)) / n;
         let phi = v3(x, 10);
         if phi.norm() > 3.0 {
-            return Err(DynamicsError::LeftChart(
-                "the sail turned more than 170° from its trim attitude".into(),
-            ));
+            return Err(DynamicsError::left_chart(Chart::SailTurned));
         }
         let r = self.body_to_enu0 * Rotation::new(phi);
         let omega = v3(x, 13);
@@ -448,9 +463,7 @@ impl Model<'_> {
             None => (tether.length_m, 0.0),
         };
         if ell < 0.5 * tether.length_m {
-            return Err(DynamicsError::LeftChart(
-                "the cable's chord shortened to less than half its trim length".into(),
-            ));
+            return Err(DynamicsError::left_chart(Chart::ChordShortened));
         }
         let rt = rb + u * ell;
         let vt = vb + ud * ell + u * ell_dot;
@@ -478,7 +491,7 @@ impl Model<'_> {
         gust: Vec3,
     ) -> Result<(DVector<f64>, Outputs), DynamicsError> {
         if x.iter().any(|v| !v.is_finite()) {
-            return Err(DynamicsError::LeftChart("the state is not finite".into()));
+            return Err(DynamicsError::left_chart(Chart::NotFinite));
         }
         match &self.config {
             Configuration::Tethered(t) => self.tethered(t, x, gust),
@@ -591,9 +604,7 @@ impl Model<'_> {
         let velocity = v3(x, 3);
         let phi = v3(x, 6);
         if phi.norm() > 3.0 {
-            return Err(DynamicsError::LeftChart(
-                "the sail turned more than 170° from its trim attitude".into(),
-            ));
+            return Err(DynamicsError::left_chart(Chart::SailTurned));
         }
         let r = self.body_to_enu0 * Rotation::new(phi);
         let w = v3(x, 9);

@@ -5,8 +5,8 @@
 
 use nalgebra::DVector;
 
-use super::DynamicsError;
 use super::model::{Model, Outputs};
+use super::{DynamicsError, DynamicsInput, InvalidDynamicsInput};
 use crate::vector::Vec3;
 
 /// One point of a gust profile.
@@ -42,19 +42,19 @@ impl Gust {
         }
     }
 
-    fn validate(&self) -> Result<(), DynamicsError> {
+    fn validate(&self) -> Result<(), InvalidDynamicsInput> {
         for (i, s) in self.samples.iter().enumerate() {
             if !s.time_s.is_finite() || !crate::vector::is_finite(&s.wind_mps) {
-                return Err(DynamicsError::Invalid {
-                    field: "gust",
-                    reason: format!("sample {i} must be finite"),
-                });
+                return Err(InvalidDynamicsInput::new(
+                    DynamicsInput::GustSample(i),
+                    "must be finite",
+                ));
             }
             if i > 0 && s.time_s <= self.samples[i - 1].time_s {
-                return Err(DynamicsError::Invalid {
-                    field: "gust",
-                    reason: format!("sample {i}: times must increase strictly"),
-                });
+                return Err(InvalidDynamicsInput::new(
+                    DynamicsInput::GustSample(i),
+                    "times must increase strictly",
+                ));
             }
         }
         Ok(())
@@ -127,31 +127,35 @@ pub struct Trajectory {
 impl SimulationInput {
     /// Checks the times, the step count against its cap and the gust (the
     /// perturbation's state names are checked against the model when it runs).
-    pub fn check(&self) -> Result<(), DynamicsError> {
-        let bad = |field, reason: &str| {
-            Err(DynamicsError::Invalid {
-                field,
-                reason: reason.into(),
-            })
-        };
+    pub fn check(&self) -> Result<(), InvalidDynamicsInput> {
+        let bad = |input, reason: &str| Err(InvalidDynamicsInput::new(input, reason));
         if !(self.duration_s.is_finite() && self.duration_s > 0.0) {
-            return bad("duration_s", "must be a positive number");
+            return bad(
+                DynamicsInput::SimulationDuration,
+                "must be a positive number",
+            );
         }
         if !(self.time_step_s.is_finite() && self.time_step_s > 0.0) {
-            return bad("time_step_s", "must be a positive number");
+            return bad(
+                DynamicsInput::SimulationTimeStep,
+                "must be a positive number",
+            );
         }
         if !(self.output_interval_s.is_finite() && self.output_interval_s > 0.0) {
-            return bad("output_interval_s", "must be a positive number");
+            return bad(
+                DynamicsInput::SimulationOutputInterval,
+                "must be a positive number",
+            );
         }
         let steps = (self.duration_s / self.time_step_s).ceil();
         if steps > self.max_steps as f64 {
-            return Err(DynamicsError::Invalid {
-                field: "time_step_s",
-                reason: format!(
+            return Err(InvalidDynamicsInput::new(
+                DynamicsInput::SimulationTimeStep,
+                format!(
                     "{steps:.0} steps exceed the cap of {}: a longer step or a shorter duration",
                     self.max_steps
                 ),
-            });
+            ));
         }
         self.gust.validate()
     }
@@ -208,9 +212,10 @@ pub(crate) fn integrate(
 
 fn at_time(e: DynamicsError, t: f64) -> DynamicsError {
     match e {
-        DynamicsError::LeftChart(reason) => {
-            DynamicsError::LeftChart(format!("at t = {t:.3} s: {reason}"))
-        }
+        DynamicsError::LeftChart { chart, .. } => DynamicsError::LeftChart {
+            chart,
+            time_s: Some(t),
+        },
         other => other,
     }
 }

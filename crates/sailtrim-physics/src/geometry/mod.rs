@@ -21,6 +21,7 @@ pub mod avl;
 mod camber;
 pub mod mesh;
 pub mod parametric;
+mod scale;
 
 pub use camber::Camber;
 

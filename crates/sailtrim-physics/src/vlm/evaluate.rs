@@ -447,6 +447,13 @@ impl VlmSystem {
         (f, df, cd)
     }
 
+    /// The onset velocity (freestream + rotation) at `point` per unit V, for
+    /// the superposition vector `coef` (or its derivative).
+    fn onset_at(&self, point: Vec3, coef: &[f64]) -> Vec3 {
+        let arm = point - self.rotation_center;
+        Vec3::new(coef[0], coef[1], coef[2]) - Vec3::new(coef[3], coef[4], coef[5]).cross(&arm)
+    }
+
     /// The header parasite drag (AVL's CDp) per unit V and ρ: along the
     /// freestream, with no moment (aero.f AERO adds it to the totals only).
     fn parasite_drag(&self) -> f64 {
@@ -516,15 +523,19 @@ impl VlmSystem {
                 profile_drag += f.dot(&inputs.freestream);
                 cd += cdv;
             }
-            let d = if strip.counts_loads {
-                Q * strip.area_m2 * strip.profile_polar.map_or(0.0, |p| p.cd0 + p.cd2 * cl * cl)
-            } else {
-                0.0
+            // The sail's polar as AVL applies a CDCL polar: along the onset
+            // velocity (freestream + rotation) at the quarter chord, scaled
+            // by its magnitude.
+            let f = match strip.profile_polar.filter(|_| strip.counts_loads) {
+                Some(p) => {
+                    let veff = self.onset_at(strip.quarter_chord_m(), &inputs.coef);
+                    veff * (veff.norm() * Q * strip.area_m2 * (p.cd0 + p.cd2 * cl * cl))
+                }
+                None => Vec3::zeros(),
             };
-            let f = inputs.freestream * d;
             force += f;
             moment += (strip.quarter_chord_m() - center).cross(&f);
-            profile_drag += d;
+            profile_drag += f.dot(&inputs.freestream);
             strips.push(StripLoad {
                 surface: strip.surface,
                 position_m: strip.quarter_chord_m(),
@@ -725,11 +736,21 @@ impl VlmSystem {
             let dcl = 2.0 * d.strip_gamma[s] / strip.chord_m;
             let drag = Q * strip.area_m2 * (polar.cd0 + polar.cd2 * cl * cl);
             let ddrag = Q * strip.area_m2 * 2.0 * polar.cd2 * cl * dcl;
-            let df = inputs.freestream * ddrag + dv * drag;
-            profile += inputs.freestream * drag;
+            let point = strip.quarter_chord_m();
+            let veff = self.onset_at(point, &inputs.coef);
+            let dveff = self.onset_at(point, dcoef);
+            let mag = veff.norm();
+            let dmag = if mag == 0.0 {
+                0.0
+            } else {
+                veff.dot(&dveff) / mag
+            };
+            let f = veff * (mag * drag);
+            let df = (dveff * mag + veff * dmag) * drag + veff * (mag * ddrag);
+            profile += f;
             dforce += df;
-            dmoment += (strip.quarter_chord_m() - center).cross(&df);
-            d_profile_drag += ddrag;
+            dmoment += (point - center).cross(&df);
+            d_profile_drag += df.dot(&inputs.freestream) + f.dot(&dv);
         }
         let induced = self.trefftz_drag_per_q(&field.strip_gamma, &field.strip_gamma) * Q;
         let d_induced = (self.trefftz_drag_per_q(&d.strip_gamma, &field.strip_gamma)
