@@ -188,12 +188,12 @@ pub fn simulate(
         &dynamics_request.inertia,
         &dynamics_request.model,
     )
-    .map_err(|e| Failure::new(ProblemType::Internal, e.to_string()))?;
+    .map_err(|e| Failure::simulation(e, request))?;
     dynamics::check_states(&input, model.state_names())?;
     input.deadline = deadline.map(|d| d.at);
     let trajectory = model.simulate(&input).map_err(|e| match e {
         DynamicsError::DeadlineExceeded { .. } => Failure::deadline(seconds),
-        other => dynamics::simulation_error(other).into(),
+        other => Failure::simulation(other, request),
     })?;
     let analysis = checked(AnalysisResponse::from(&a))?;
     checked(SimulateResponse::new(analysis, &trajectory))

@@ -327,7 +327,7 @@ async fn bad_simulation_inputs_are_422_with_their_pointers() {
         ),
         (
             json!({"gust": [{"time_s": 1.0, "east_mps": 1.0}, {"time_s": 0.5}]}),
-            "/gust",
+            "/gust/1",
         ),
         (json!({"perturbation": {"mode": 99}}), "/perturbation/mode"),
         (
@@ -359,6 +359,38 @@ async fn bad_simulation_inputs_are_422_with_their_pointers() {
     r["analysis"]["sail"]["mass_kg"] = json!(-1.0);
     let (s, v) = post_json("/v1/simulate", &r).await;
     assert_eq!(pointers(s, &v), ["/analysis/sail/mass_kg"]);
+}
+
+/// A design whose equilibrium stands but that has no dynamic model about
+/// it (issue 25 item 1: a tiny isotropic inertia makes the trim no
+/// equilibrium of the equations of motion; a 1e-200 tensor is singular) is
+/// 422 "no dynamics for this design" with its reason and the input it
+/// concerns, never a 500 — and `/v1/analyze` reports the same reason.
+#[tokio::test]
+async fn a_design_without_dynamics_is_a_422_with_its_reason_not_a_500() {
+    for (inertia, reason) in [(1e-3, "not_an_equilibrium"), (1e-200, "singular_inertia")] {
+        let mut r = simulation();
+        r["analysis"]["sail"]["inertia_kg_m2"] =
+            json!({"ixx": inertia, "iyy": inertia, "izz": inertia});
+        let (s, v) = post_json("/v1/simulate", &r).await;
+        assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+        assert_eq!(v["type"], json!("/problems/no-dynamics"), "{v}");
+        assert_eq!(v["no_dynamics"]["reason"], json!(reason), "{v}");
+        if reason == "singular_inertia" {
+            assert_eq!(
+                v["no_dynamics"]["input"],
+                json!("/analysis/sail/inertia_kg_m2"),
+                "{v}"
+            );
+        } else {
+            assert!(v["no_dynamics"]["residual_mps2"].as_f64().is_some(), "{v}");
+        }
+        let mut a = with_dynamics();
+        a["sail"]["inertia_kg_m2"] = json!({"ixx": inertia, "iyy": inertia, "izz": inertia});
+        let (s, v) = post_json("/v1/analyze", &a).await;
+        assert_eq!(s, StatusCode::OK, "{v}");
+        assert_eq!(v["dynamics"]["failure_reason"], json!(reason), "{v}");
+    }
 }
 
 fn sailtrim(args: &[&str]) -> Output {

@@ -7,7 +7,8 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
-use crate::wire::diagnostics::{Diagnostics, Failure, ProblemType};
+use crate::wire::diagnostics::DynamicsDiagnostics;
+use crate::wire::diagnostics::{Diagnostics, Failure, INTERNAL_DETAIL, ProblemType};
 use crate::wire::{FieldError, InputError};
 
 /// `application/problem+json` body.
@@ -28,6 +29,9 @@ pub struct Problem {
     /// For a candidate without equilibrium: the solver's diagnostics.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub diagnostics: Option<Box<Diagnostics>>,
+    /// For a design without dynamics: why, and the input it concerns.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub no_dynamics: Option<Box<DynamicsDiagnostics>>,
     /// Seconds after which a retry may succeed (overload).
     #[serde(skip)]
     pub retry_after_s: Option<u32>,
@@ -62,10 +66,7 @@ impl Problem {
     }
 
     pub fn internal() -> Problem {
-        Problem::of(
-            ProblemType::Internal,
-            "the service failed; the cause is in its log under this request's id",
-        )
+        Problem::of(ProblemType::Internal, INTERNAL_DETAIL)
     }
 
     pub fn not_found(path: &str) -> Problem {
@@ -78,15 +79,27 @@ impl Problem {
 }
 
 impl From<Failure> for Problem {
+    /// A defect's cause stays in the log: a 500 says only that the service
+    /// failed.
     fn from(f: Failure) -> Problem {
-        let status = f.problem_type().status();
+        let kind = f.problem_type();
+        let status = kind.status();
+        let detail = if kind == ProblemType::Internal {
+            if f.detail != INTERNAL_DETAIL {
+                tracing::error!(cause = %f.detail, "internal failure answered as a 500");
+            }
+            INTERNAL_DETAIL.to_string()
+        } else {
+            f.detail
+        };
         Problem {
             kind: f.kind,
             title: f.title,
             status,
-            detail: f.detail,
+            detail,
             errors: f.errors,
             diagnostics: f.diagnostics,
+            no_dynamics: f.no_dynamics,
             retry_after_s: None,
         }
     }

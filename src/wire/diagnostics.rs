@@ -3,13 +3,24 @@
 //! of a candidate without equilibrium, and [`Failure`] — the body that a
 //! single request (as RFC 9457 problem+json, with its status) and a sweep
 //! entry (without it) share.
+//!
+//! A dynamics failure is mapped here by its type, never by its text: an
+//! invalid input is 422 "invalid request" at its JSON pointer; a design
+//! with an equilibrium but no dynamic model about it (singular inertia, a
+//! trim that is no equilibrium of the equations of motion, eigenvalues not
+//! converged, the free-flight trim, the cable law, a simulated motion that
+//! left the model) is 422 "no dynamics for this design" with a
+//! [`DynamicsReason`] and the input it concerns; a program error is a 500
+//! whose body says nothing of its cause (the cause goes to the log).
 
 use serde::{Deserialize, Serialize};
 
 use sailtrim_physics::analysis::{AnalysisError, NoEquilibrium, NoEquilibriumReason};
+use sailtrim_physics::dynamics::{Chart, DynamicsError};
 use sailtrim_physics::equilibrium::StopReason;
 
 use super::convert::ConvertError;
+use super::dynamics::{SimulateRequest, invalid_simulation_input, under};
 use super::request::AnalysisRequest;
 use super::{FieldError, InputError};
 
@@ -20,6 +31,8 @@ pub enum ProblemType {
     MalformedJson,
     InvalidRequest,
     NoEquilibrium,
+    /// The design has an equilibrium but no dynamic model about it.
+    NoDynamics,
     DeadlineExceeded,
     ShuttingDown,
     Overloaded,
@@ -33,10 +46,11 @@ pub enum ProblemType {
 
 impl ProblemType {
     /// Every kind, for the contract and for tests.
-    pub const ALL: [ProblemType; 12] = [
+    pub const ALL: [ProblemType; 13] = [
         ProblemType::MalformedJson,
         ProblemType::InvalidRequest,
         ProblemType::NoEquilibrium,
+        ProblemType::NoDynamics,
         ProblemType::DeadlineExceeded,
         ProblemType::ShuttingDown,
         ProblemType::Overloaded,
@@ -54,6 +68,7 @@ impl ProblemType {
             ProblemType::MalformedJson => ("malformed-json", "Malformed JSON", 400),
             ProblemType::InvalidRequest => ("invalid-request", "Invalid request", 422),
             ProblemType::NoEquilibrium => ("no-equilibrium", "No equilibrium", 422),
+            ProblemType::NoDynamics => ("no-dynamics", "No dynamics for this design", 422),
             ProblemType::DeadlineExceeded => ("deadline-exceeded", "Deadline exceeded", 504),
             ProblemType::ShuttingDown => ("shutting-down", "Shutting down", 503),
             ProblemType::Overloaded => ("overloaded", "Overloaded", 503),
@@ -235,6 +250,104 @@ impl From<&NoEquilibrium> for Diagnostics {
     }
 }
 
+/// Why a design has no dynamic model about its trim (the equilibrium
+/// stands; no input of the request is wrong as such).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DynamicsReason {
+    /// The sail's inertia tensor has no inverse.
+    SingularInertia,
+    /// The trim is not an equilibrium of the equations of motion (their residual acceleration exceeds 1e-6 g).
+    NotAnEquilibrium,
+    /// The sail meets no relative wind at the trim.
+    NoAirspeed,
+    /// The eigenvalues of the state matrix did not converge.
+    EigenvaluesNotConverged,
+    /// The level-flight trim of a free flight did not converge.
+    TrimNotConverged,
+    /// The aerodynamic model failed at a condition about the trim.
+    Aerodynamics,
+    /// The tether's quasi-static end-force law has no stiffness at the trim.
+    Cable,
+    /// The linearization or the motion left the standard atmosphere.
+    OutsideAtmosphere,
+    /// The motion left the model's coordinates (tether swung past 87°, sail turned past 170°, chord halved, or a state not finite).
+    LeftModelCoordinates,
+}
+
+/// The reason of a dynamics failure that is no input's fault; `None` for
+/// an invalid input, a deadline or a program error.
+pub fn dynamics_reason(e: &DynamicsError) -> Option<DynamicsReason> {
+    use DynamicsReason as R;
+    match e {
+        DynamicsError::SingularInertia => Some(R::SingularInertia),
+        DynamicsError::NotAnEquilibrium { .. } => Some(R::NotAnEquilibrium),
+        DynamicsError::NoAirspeed => Some(R::NoAirspeed),
+        DynamicsError::EigenvaluesNotConverged => Some(R::EigenvaluesNotConverged),
+        DynamicsError::TrimFailed { .. } => Some(R::TrimNotConverged),
+        DynamicsError::Aero(_) => Some(R::Aerodynamics),
+        DynamicsError::Cable(_) => Some(R::Cable),
+        DynamicsError::Atmosphere(_) => Some(R::OutsideAtmosphere),
+        DynamicsError::LeftChart { .. } => Some(R::LeftModelCoordinates),
+        DynamicsError::Input(_)
+        | DynamicsError::Invalid(_)
+        | DynamicsError::Inertia(_)
+        | DynamicsError::DeadlineExceeded { .. }
+        | DynamicsError::StateLength { .. } => None,
+    }
+}
+
+/// What the service knows of why a design has no dynamics.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+pub struct DynamicsDiagnostics {
+    /// Why.
+    pub reason: DynamicsReason,
+    /// The JSON pointer of the input the failure concerns, when one does (e.g. the inertia for a singular tensor, the tether for its cable law).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub input: Option<String>,
+    /// The residual acceleration of the equations at the trim, m/s² (`not_an_equilibrium`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual_mps2: Option<f64>,
+    /// When a simulated motion left the model, s from its start (`left_model_coordinates`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_s: Option<f64>,
+}
+
+/// The input of `request` a model failure of the dynamics concerns.
+fn concerned_input(e: &DynamicsError, request: &AnalysisRequest) -> Option<String> {
+    let s = |p: &str| Some(p.to_string());
+    match e {
+        DynamicsError::SingularInertia => {
+            match (&request.sail.inertia_kg_m2, &request.sail.mass_avl) {
+                (Some(_), _) => s("/sail/inertia_kg_m2"),
+                (None, Some(_)) => s("/sail/mass_avl"),
+                // The planform estimate: the sail's geometry.
+                (None, None) => s("/sail/geometry"),
+            }
+        }
+        DynamicsError::NoAirspeed => s("/wind"),
+        DynamicsError::Aero(_) => match request.aero_model {
+            Some(_) => s("/aero_model"),
+            None => s("/sail/geometry"),
+        },
+        DynamicsError::Cable(_) => s("/tether"),
+        DynamicsError::NotAnEquilibrium { .. }
+        | DynamicsError::EigenvaluesNotConverged
+        | DynamicsError::TrimFailed { .. }
+        | DynamicsError::Atmosphere(_)
+        | DynamicsError::LeftChart { .. }
+        | DynamicsError::Input(_)
+        | DynamicsError::Invalid(_)
+        | DynamicsError::Inertia(_)
+        | DynamicsError::DeadlineExceeded { .. }
+        | DynamicsError::StateLength { .. } => None,
+    }
+}
+
+/// The whole detail of a 500: its cause is logged, never answered.
+pub const INTERNAL_DETAIL: &str =
+    "the service failed; the cause is in its log under this request's id";
+
 /// A failed request or sweep point: what kind, in words, each offending
 /// field (invalid requests) and the diagnostics (no equilibrium).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -252,6 +365,9 @@ pub struct Failure {
     /// For a candidate without equilibrium: the solver's diagnostics.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub diagnostics: Option<Box<Diagnostics>>,
+    /// For a design without dynamics: why, and the input it concerns.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub no_dynamics: Option<Box<DynamicsDiagnostics>>,
 }
 
 impl Failure {
@@ -262,6 +378,86 @@ impl Failure {
             detail: detail.into(),
             errors: Vec::new(),
             diagnostics: None,
+            no_dynamics: None,
+        }
+    }
+
+    /// A defect of the service (500): the body says only that; `cause`
+    /// goes to the log.
+    pub fn internal(cause: impl std::fmt::Display) -> Failure {
+        tracing::error!(%cause, "internal failure");
+        Failure::new(ProblemType::Internal, INTERNAL_DETAIL)
+    }
+
+    /// "No dynamics for this design" (422) for a model failure of
+    /// `request`'s dynamics, `prefix` before the pointer of the input it
+    /// concerns; an error that is no model failure is a defect here.
+    pub fn no_dynamics(e: &DynamicsError, request: &AnalysisRequest, prefix: &str) -> Failure {
+        let Some(reason) = dynamics_reason(e) else {
+            return Failure::internal(e);
+        };
+        let (residual_mps2, time_s) = match e {
+            DynamicsError::NotAnEquilibrium { residual_mps2 } => (Some(*residual_mps2), None),
+            DynamicsError::LeftChart { time_s, .. } => (None, *time_s),
+            _ => (None, None),
+        };
+        Failure {
+            no_dynamics: Some(Box::new(DynamicsDiagnostics {
+                reason,
+                input: concerned_input(e, request).map(|p| format!("{prefix}{p}")),
+                residual_mps2,
+                time_s,
+            })),
+            ..Failure::new(ProblemType::NoDynamics, e.to_string())
+        }
+    }
+
+    /// A failure of `request`'s dynamics (building the model about the trim,
+    /// or integrating it): an invalid input at its pointer, a model failure
+    /// as "no dynamics for this design" (a motion that left the model
+    /// concerns the perturbation, or the time step when the state blew up),
+    /// a defect as opaque. The caller maps the deadline with its length.
+    pub fn simulation(e: DynamicsError, request: &SimulateRequest) -> Failure {
+        match e {
+            DynamicsError::Input(i) => under("/analysis", request.analysis.invalid(&i)).into(),
+            DynamicsError::Invalid(i) => invalid_simulation_input(&i),
+            DynamicsError::DeadlineExceeded { .. } => Failure::deadline(None),
+            DynamicsError::Inertia(_) | DynamicsError::StateLength { .. } => Failure::internal(e),
+            DynamicsError::LeftChart { chart, .. } => {
+                let (input, advice) = match chart {
+                    Chart::NotFinite => ("/time_step_s", "a shorter time step"),
+                    Chart::TetherSwung | Chart::SailTurned | Chart::ChordShortened => (
+                        "/perturbation",
+                        "a smaller perturbation or gust, or a shorter duration",
+                    ),
+                };
+                let mut f = Failure::no_dynamics(&e, &request.analysis, "/analysis");
+                f.detail = format!("{}: {advice}", f.detail);
+                if let Some(d) = f.no_dynamics.as_mut() {
+                    d.input = Some(input.into());
+                }
+                f
+            }
+            DynamicsError::Atmosphere(_) => {
+                let mut f = Failure::no_dynamics(&e, &request.analysis, "/analysis");
+                f.detail = format!(
+                    "{}: a smaller perturbation or gust, or a shorter duration",
+                    f.detail
+                );
+                if let Some(d) = f.no_dynamics.as_mut() {
+                    d.input = Some("/perturbation".into());
+                }
+                f
+            }
+            DynamicsError::SingularInertia
+            | DynamicsError::Aero(_)
+            | DynamicsError::Cable(_)
+            | DynamicsError::NotAnEquilibrium { .. }
+            | DynamicsError::NoAirspeed
+            | DynamicsError::EigenvaluesNotConverged
+            | DynamicsError::TrimFailed { .. } => {
+                Failure::no_dynamics(&e, &request.analysis, "/analysis")
+            }
         }
     }
 

@@ -16,10 +16,11 @@ use serde::{Deserialize, Serialize};
 use sailtrim_physics::Vec3;
 use sailtrim_physics::analysis::DynamicsReport;
 use sailtrim_physics::dynamics::{
-    self as physics, DynamicsError, Gust, GustSample, InertiaSource, Perturbation, SimulationInput,
-    Trajectory,
+    self as physics, DynamicsInput, Gust, GustSample, InertiaSource, InvalidDynamicsInput,
+    Perturbation, SimulationInput, Trajectory,
 };
 
+use super::diagnostics::{DynamicsReason, Failure, dynamics_reason};
 use super::request::AnalysisRequest;
 use super::response::AnalysisResponse;
 use super::{FieldError, InputError};
@@ -239,6 +240,9 @@ pub struct Dynamics {
     pub trim_residual_mps2: Option<f64>,
     /// Why the modes could not be computed (the equilibrium stands); null when they were.
     pub failure: Option<String>,
+    /// The kind of that failure; null when the modes were computed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub failure_reason: Option<DynamicsReason>,
 }
 
 impl From<&DynamicsReport> for Dynamics {
@@ -259,6 +263,7 @@ impl From<&DynamicsReport> for Dynamics {
                 cable_axial_stiffness_n_m: m.cable_axial_stiffness_n_m,
                 trim_residual_mps2: Some(m.trim_residual_mps2),
                 failure: None,
+                failure_reason: None,
             },
             Err(e) => Dynamics {
                 inertia,
@@ -269,6 +274,7 @@ impl From<&DynamicsReport> for Dynamics {
                 cable_axial_stiffness_n_m: None,
                 trim_residual_mps2: None,
                 failure: Some(e.to_string()),
+                failure_reason: dynamics_reason(e),
             },
         }
     }
@@ -362,17 +368,35 @@ impl Default for SimulationLimits {
     }
 }
 
-/// The JSON pointer of a simulation input the physics named.
-fn simulation_pointer(field: &str) -> &'static str {
-    match field {
-        "duration_s" => "/duration_s",
-        "time_step_s" => "/time_step_s",
-        "output_interval_s" => "/output_interval_s",
-        "gust" => "/gust",
-        "perturbation.mode" => "/perturbation/mode",
-        "perturbation.amplitude" => "/perturbation/amplitude_deg",
-        "perturbation" => "/perturbation/states",
-        _ => "",
+/// The JSON pointer of a dynamics input in a simulation request; `None`
+/// for the inputs a simulation request does not hold (the model's options
+/// and the free-flight condition are not on it).
+fn simulation_pointer(input: &DynamicsInput) -> Option<String> {
+    let s = |p: &str| Some(p.to_string());
+    match input {
+        DynamicsInput::SimulationDuration => s("/duration_s"),
+        DynamicsInput::SimulationTimeStep => s("/time_step_s"),
+        DynamicsInput::SimulationOutputInterval => s("/output_interval_s"),
+        DynamicsInput::GustSample(i) => Some(format!("/gust/{i}")),
+        DynamicsInput::PerturbationMode => s("/perturbation/mode"),
+        DynamicsInput::PerturbationAmplitude => s("/perturbation/amplitude_deg"),
+        // The physics names the state without its unit; the wire's name
+        // carries it, so the pointer stops at the map.
+        DynamicsInput::PerturbationState(_) => s("/perturbation/states"),
+        DynamicsInput::BalloonAddedMassCoefficient
+        | DynamicsInput::FreeFlightAirspeed
+        | DynamicsInput::FreeFlightDensity
+        | DynamicsInput::FreeFlightGravity => None,
+    }
+}
+
+/// An invalid dynamics input of a simulation request as its field.
+pub(crate) fn invalid_simulation_input(e: &InvalidDynamicsInput) -> Failure {
+    match simulation_pointer(&e.input) {
+        Some(pointer) => InputError::field(pointer, e.message.clone()).into(),
+        None => Failure::internal(format_args!(
+            "a simulation set an input it does not hold: {e}"
+        )),
     }
 }
 
@@ -395,7 +419,7 @@ pub fn under(prefix: &str, e: InputError) -> InputError {
 impl SimulateRequest {
     /// The physics' simulation input (its perturbation by physics state
     /// names, in radians), checked by the physics; `None` for the deadline.
-    pub fn to_input(&self, limits: &SimulationLimits) -> Result<SimulationInput, InputError> {
+    pub fn to_input(&self, limits: &SimulationLimits) -> Result<SimulationInput, Failure> {
         let perturbation = match &self.perturbation {
             None => Perturbation::None,
             Some(p) => match (p.mode, p.amplitude_deg, p.states.is_empty()) {
@@ -407,20 +431,22 @@ impl SimulateRequest {
                     p.states
                         .iter()
                         .map(|(k, v)| state_from_wire(k, *v))
-                        .collect::<Result<_, _>>()?,
+                        .collect::<Result<_, InputError>>()?,
                 ),
                 (None, None, true) => Perturbation::None,
                 (None, Some(_), _) => {
                     return Err(InputError::field(
                         "/perturbation/amplitude_deg",
                         "an amplitude goes with a `mode`",
-                    ));
+                    )
+                    .into());
                 }
                 (Some(_), _, false) => {
                     return Err(InputError::field(
                         "/perturbation",
                         "give a `mode` (with `amplitude_deg`) or `states`, not both",
-                    ));
+                    )
+                    .into());
                 }
             },
         };
@@ -442,7 +468,7 @@ impl SimulateRequest {
             max_steps: limits.max_steps,
             deadline: None,
         };
-        input.check().map_err(simulation_error)?;
+        input.check().map_err(|e| invalid_simulation_input(&e))?;
         let samples = (self.duration_s / self.output_interval_s.max(self.time_step_s)).ceil();
         if samples > limits.max_samples as f64 {
             return Err(InputError::field(
@@ -451,7 +477,8 @@ impl SimulateRequest {
                     "{samples:.0} samples exceed the cap of {}: a longer interval or a shorter duration",
                     limits.max_samples
                 ),
-            ));
+            )
+            .into());
         }
         Ok(input)
     }
@@ -495,27 +522,6 @@ fn state_from_wire(name: &str, value: f64) -> Result<(String, f64), InputError> 
         pointer,
         "a state name ends in its unit: _deg, _deg_s, _m or _mps (e.g. sail_rotation_span_y_deg)",
     ))
-}
-
-/// A dynamics failure of a simulation as an input error when an input is
-/// to blame (`None` otherwise).
-pub fn simulation_error(e: DynamicsError) -> InputError {
-    match e {
-        DynamicsError::Invalid { field, reason } => {
-            InputError::field(simulation_pointer(field), reason)
-        }
-        DynamicsError::LeftChart(reason) => InputError::field(
-            "/perturbation",
-            format!(
-                "the motion left the model's coordinates ({reason}): a smaller perturbation or gust, or a shorter duration"
-            ),
-        ),
-        DynamicsError::Atmosphere(a) => InputError::field(
-            "/perturbation",
-            format!("the motion left the standard atmosphere ({a})"),
-        ),
-        other => InputError::field("", other.to_string()),
-    }
 }
 
 /// One recorded instant of a simulation.
