@@ -120,7 +120,7 @@ pub struct SimulateQuery {
         (status = 400, description = "Malformed JSON", body = Problem, content_type = "application/problem+json"),
         (status = 413, description = "Body too large", body = Problem, content_type = "application/problem+json"),
         (status = 415, description = "Not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Invalid request, or no equilibrium (with diagnostics)", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "Invalid request (with pointers), no equilibrium (with diagnostics), or no dynamics for this design (`no_dynamics`: the reason and the input it concerns)", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Overloaded", body = Problem, content_type = "application/problem+json"),
         (status = 504, description = "The solve or the integration passed the service's deadline", body = Problem, content_type = "application/problem+json"),
     )
