@@ -32,9 +32,10 @@ pub struct Problem {
     /// For a design without dynamics: why, and the input it concerns.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub no_dynamics: Option<Box<DynamicsDiagnostics>>,
-    /// Seconds after which a retry may succeed (overload).
+    /// Seconds after which a retry may succeed (overload; u16 keeps the
+    /// problem under clippy's large-error bound).
     #[serde(skip)]
-    pub retry_after_s: Option<u32>,
+    pub retry_after_s: Option<u16>,
 }
 
 impl Problem {
@@ -53,7 +54,7 @@ impl Problem {
 
     pub fn overloaded(retry_after_s: u32) -> Problem {
         Problem {
-            retry_after_s: Some(retry_after_s),
+            retry_after_s: Some(u16::try_from(retry_after_s).unwrap_or(u16::MAX)),
             ..Problem::of(
                 ProblemType::Overloaded,
                 "every solver worker and queue slot is taken; retry after the indicated delay",
