@@ -192,12 +192,12 @@ pub fn simulate(
         &dynamics_request.inertia,
         &dynamics_request.model,
     )
-    .map_err(|e| Failure::new(ProblemType::Internal, e.to_string()))?;
+    .map_err(|e| Failure::simulation(e, request))?;
     dynamics::check_states(&input, model.state_names())?;
     input.budget = run.budget.clone();
     let trajectory = model.simulate(&input).map_err(|e| match e {
         DynamicsError::Stopped { reason, .. } => run.stopped(reason),
-        other => dynamics::simulation_error(other).into(),
+        other => Failure::simulation(other, request),
     })?;
     let analysis = checked(AnalysisResponse::from(&a))?;
     checked(SimulateResponse::new(analysis, &trajectory))

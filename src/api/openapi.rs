@@ -37,7 +37,7 @@ pub const PROBLEMS: &[(u16, &str)] = &[
     (415, "Not JSON: send `content-type: application/json`"),
     (
         422,
-        "Invalid input: `errors` names each offending field by JSON pointer with what was expected. For a solve, also: no physical equilibrium, with the solver's `diagnostics` (reason, iterations, residuals)",
+        "Invalid input: `errors` names each offending field by JSON pointer with what was expected. For a solve, also: no physical equilibrium, with the solver's `diagnostics` (reason, iterations, residuals); for a simulation, no dynamics for this design (`no-dynamics`: the reason and the input it concerns)",
     ),
     (
         500,
