@@ -11,6 +11,7 @@ use sailtrim_physics::geometry::avl::{AvlError, AvlFile, parse_avl};
 use sailtrim_physics::geometry::{Camber, GeometryError, Spacing};
 
 mod issue12;
+mod samples;
 
 fn data(name: &str) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))

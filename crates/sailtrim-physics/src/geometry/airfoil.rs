@@ -62,9 +62,13 @@ pub enum AirfoilError {
     #[error("the file has {count} coordinate points; an airfoil needs at least 3")]
     TooFewPoints { count: usize },
     #[error(
-        "two consecutive points coincide at line {line}; the contour spline needs distinct points"
+        "the {end} two points coincide (line {line}); AVL stops there too (SEGSPL: {end} input point duplicated)"
     )]
-    RepeatedPoint { line: usize },
+    RepeatedPoint { line: usize, end: &'static str },
+    #[error(
+        "three consecutive points coincide (line {line}); a repeated point is a corner, AVL's SEGSPL would spline a one-point segment between two"
+    )]
+    TripledPoint { line: usize },
     #[error("{0}")]
     Degenerate(String),
 }
@@ -159,10 +163,45 @@ impl Airfoil {
         if pairs.len() < 3 {
             return Err(AirfoilError::TooFewPoints { count: pairs.len() });
         }
-        for w in pairs.windows(2) {
-            if w[0].1 == w[1].1 && w[0].2 == w[1].2 {
-                return Err(AirfoilError::RepeatedPoint { line: w[1].0 });
-            }
+        // A point repeated inside the contour is a corner: SCALC gives both
+        // the same arc length and SEGSPL splines the runs on either side
+        // separately. Only a repeated first or last point stops AVL, spline.f:
+        //
+        //       IF(S(1).EQ.S(2)  ) STOP 'SEGSPL:  First input point duplicated'
+        //       IF(S(N).EQ.S(N-1)) STOP 'SEGSPL:  Last  input point duplicated'
+        //       ISEG0 = 1
+        //       DO 10 ISEG=2, N-2
+        //         IF(S(ISEG).EQ.S(ISEG+1)) THEN
+        //          NSEG = ISEG - ISEG0 + 1
+        //          CALL SPLIND(X(ISEG0),XS(ISEG0),S(ISEG0),NSEG,-999.0,-999.0)
+        //          ISEG0 = ISEG+1
+        //         ENDIF
+        //    10 CONTINUE
+        //       NSEG = N - ISEG0 + 1
+        //       CALL SPLIND(X(ISEG0),XS(ISEG0),S(ISEG0),NSEG,-999.0,-999.0)
+        //
+        // (READBL keeps every point it reads, so the same holds after the
+        // clockwise reversal below, which swaps the two ends.)
+        let same = |a: &(usize, f64, f64), b: &(usize, f64, f64)| a.1 == b.1 && a.2 == b.2;
+        let n = pairs.len();
+        if same(&pairs[0], &pairs[1]) {
+            return Err(AirfoilError::RepeatedPoint {
+                line: pairs[1].0,
+                end: "first",
+            });
+        }
+        if same(&pairs[n - 2], &pairs[n - 1]) {
+            return Err(AirfoilError::RepeatedPoint {
+                line: pairs[n - 1].0,
+                end: "last",
+            });
+        }
+        if let Some(w) = pairs
+            .windows(3)
+            .find(|w| same(&w[0], &w[1]) && same(&w[1], &w[2]))
+        {
+            // SEGSPL would spline a one-point segment between two joints.
+            return Err(AirfoilError::TripledPoint { line: w[2].0 });
         }
         let mut x: Vec<f64> = pairs.iter().map(|p| p.1).collect();
         let mut y: Vec<f64> = pairs.iter().map(|p| p.2).collect();
