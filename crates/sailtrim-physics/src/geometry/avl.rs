@@ -90,6 +90,9 @@
 //! not 0, which AVL treats as absent), the surface gets
 //! [`SpanwiseLayout::WholeSurface`]: the spacing laid once across the whole
 //! surface, the nodes nearest interior sections moved onto them (amake.f).
+//! AVL measures that arc on the sections as written, before `SCALE`, so a
+//! surface with unequal `Yscale` and `Zscale` (b737.avl's wing: `1 1 0.07`)
+//! carries the unscaled arc (`section_arc`) and shares its strips as AVL does.
 //! Otherwise each SECTION but the last gives the strips to the next one
 //! ([`SpanwiseLayout::PerSegment`]; a section without them gives a gap, as
 //! in AVL); the last section's are ignored, as in AVL.
@@ -1374,7 +1377,32 @@ impl SurfaceDraft {
         let scaled = |v: Vec3| Vec3::new(v.x * scale.x, v.y * scale.y, v.z * scale.z);
 
         let (spanwise_panels, spanwise_spacing, spanwise_line, layout) = match self.spanwise {
-            Some((n, s)) => (n, s, self.data_line, SpanwiseLayout::WholeSurface),
+            Some((n, s)) => {
+                // AVL lays the spacing along the y–z arc of the sections as
+                // written, before SCALE (amake.f MAKESURF):
+                //       DY = XYZLES(2,ISEC, ISURF) - XYZLES(2,ISEC-1, ISURF)
+                //       DZ = XYZLES(3,ISEC, ISURF) - XYZLES(3,ISEC-1, ISURF)
+                //       YZLEN(ISEC) = YZLEN(ISEC-1) + SQRT(DY*DY + DZ*DZ)
+                // (the strips are placed on the scaled XYZLEL afterwards).
+                let mut arc = Vec::with_capacity(self.sections.len());
+                let mut total = 0.0;
+                for (k, sec) in self.sections.iter().enumerate() {
+                    if k > 0 {
+                        let a = self.sections[k - 1].leading_edge;
+                        let b = sec.leading_edge;
+                        total += (b.y - a.y).hypot(b.z - a.z);
+                    }
+                    arc.push(total);
+                }
+                // Equal |Yscale| and |Zscale| keep the arc's proportions.
+                let section_arc = (scale.y.abs() != scale.z.abs()).then_some(arc);
+                (
+                    n,
+                    s,
+                    self.data_line,
+                    SpanwiseLayout::WholeSurface { section_arc },
+                )
+            }
             None => self.per_section_spanwise()?,
         };
         if scale.x != 1.0

@@ -590,7 +590,9 @@ fn strip_stations(surface: &Surface) -> Result<Vec<Vec<[f64; 3]>>, String> {
                 list.iter().map(|s| (s.strips, s.spacing)).collect();
             Ok(per_segment(&counts))
         }
-        SpanwiseLayout::WholeSurface => whole_surface_stations(surface),
+        SpanwiseLayout::WholeSurface { section_arc } => {
+            whole_surface_stations(surface, section_arc.as_deref())
+        }
     }
 }
 
@@ -598,13 +600,31 @@ fn strip_stations(surface: &Surface) -> Result<Vec<Vec<[f64; 3]>>, String> {
 /// spacing laid once over the whole y–z arc length, then the node nearest
 /// each interior section moved onto it by stretching the nodes on either
 /// side ("fudged ... so that nodes match up exactly with interior sections").
-fn whole_surface_stations(surface: &Surface) -> Result<Vec<Vec<[f64; 3]>>, String> {
+/// The arc is `section_arc` when given (AVL's `YZLEN`, measured before
+/// `SCALE`), else the sections' own y–z arc length.
+fn whole_surface_stations(
+    surface: &Surface,
+    section_arc: Option<&[f64]>,
+) -> Result<Vec<Vec<[f64; 3]>>, String> {
     let secs = &surface.sections;
     let nsec = secs.len();
-    let mut yz = vec![0.0; nsec];
-    for k in 1..nsec {
-        yz[k] = yz[k - 1] + spanwise_yz(secs[k - 1].leading_edge_m, secs[k].leading_edge_m).norm();
-    }
+    let yz: Vec<f64> = match section_arc {
+        Some(arc) if arc.len() == nsec => arc.to_vec(),
+        Some(arc) => {
+            return Err(format!(
+                "{} section arc lengths for {nsec} sections",
+                arc.len()
+            ));
+        }
+        None => {
+            let mut yz = vec![0.0; nsec];
+            for k in 1..nsec {
+                yz[k] = yz[k - 1]
+                    + spanwise_yz(secs[k - 1].leading_edge_m, secs[k].leading_edge_m).norm();
+            }
+            yz
+        }
+    };
     let n = surface.spanwise_panels;
     let sp = surface.spanwise_spacing;
     let total = yz[nsec - 1];

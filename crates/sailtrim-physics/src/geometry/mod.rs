@@ -116,7 +116,13 @@ pub enum SpanwiseLayout {
     /// `spanwise_panels` laid once across the whole surface with
     /// `spanwise_spacing`, the nodes nearest each interior section moved onto
     /// it (AVL's surface-wide `Nspan Sspace`, amake.f `MAKESURF`).
-    WholeSurface,
+    ///
+    /// The spacing is laid along the sections' y–z arc length, or along
+    /// `section_arc` (one entry per section, increasing from 0) when given:
+    /// AVL measures that arc on the section coordinates as written, before
+    /// `SCALE` (`YZLEN` from `XYZLES`), so a surface scaled unequally in y
+    /// and z gets its strips shared among the segments as unscaled.
+    WholeSurface { section_arc: Option<Vec<f64>> },
     /// One entry per segment (section k to k + 1): its own strip count and
     /// spacing (AVL's per-section `Nspan Sspace`). A count of 0 leaves a gap.
     PerSegment(Vec<SegmentStrips>),
@@ -592,6 +598,49 @@ impl Surface {
 }
 
 impl Geometry {
+    /// The same geometry with every length multiplied by `unit` (metres per
+    /// length unit of the source, e.g. 0.0254 for an AVL file in inches):
+    /// section leading edges and chords, mirror planes, body nodes and
+    /// radii, the reference chord, span and point, and the reference area by
+    /// `unit²`. Angles, directions (hinge axes), counts, spacings and
+    /// coefficients are unit-free and kept. AVL itself never scales: its
+    /// coefficients do not depend on the unit, and neither do sailtrim's; the
+    /// dimensional forces and the mass properties do.
+    pub fn scaled(&self, unit: f64) -> Geometry {
+        let mut g = self.clone();
+        for surface in &mut g.surfaces {
+            for section in &mut surface.sections {
+                section.leading_edge_m = section.leading_edge_m * unit;
+                section.chord_m *= unit;
+            }
+            if let Some(y) = &mut surface.mirror_y_m {
+                *y *= unit;
+            }
+            if let SpanwiseLayout::WholeSurface {
+                section_arc: Some(arc),
+            } = &mut surface.options.spanwise_layout
+            {
+                for a in arc {
+                    *a *= unit;
+                }
+            }
+        }
+        for body in &mut g.bodies {
+            for p in &mut body.nodes_m {
+                *p = *p * unit;
+            }
+            for r in &mut body.radii_m {
+                *r *= unit;
+            }
+        }
+        let r = &mut g.reference;
+        r.area_m2 *= unit * unit;
+        r.chord_m *= unit;
+        r.span_m *= unit;
+        r.point_m = r.point_m * unit;
+        g
+    }
+
     /// Total panels of the lattice this geometry meshes into.
     pub fn panel_count(&self) -> usize {
         self.surfaces
@@ -795,6 +844,21 @@ impl Surface {
                 for s in list {
                     validate_spacing(s.spacing, at("options.spanwise_layout"))?;
                 }
+            }
+            SpanwiseLayout::WholeSurface {
+                section_arc: Some(arc),
+            } if arc.len() != self.sections.len()
+                || arc.iter().any(|a| !a.is_finite())
+                || arc.windows(2).any(|w| w[1] < w[0]) =>
+            {
+                return Err(GeometryError::Invalid {
+                    at: at("options.spanwise_layout")(),
+                    reason: format!(
+                        "{} section arc lengths for {} sections; they must be finite and increasing",
+                        arc.len(),
+                        self.sections.len()
+                    ),
+                });
             }
             _ if self.spanwise_panels < segments => {
                 return Err(GeometryError::TooFew {

@@ -7,7 +7,11 @@
 Runs inside this folder (AVL resolves AFILE/BFILE names in its working
 directory) and (re)writes `avl352.json`: for every file, alpha = 0, 4, 8 deg,
 beta 0, no rates, controls 0, the file's own Mach number: CL, CDff, Cm,
-CL_alpha (per rad) and x_np (AVL's neutral point, in the file's length unit).
+CL_alpha (per rad) and x_np (AVL's neutral point, in the file's length unit);
+and at alpha = 4 deg (`strips`) every strip's surface, leading-edge y and z at
+its control point and circulation per unit speed (the sum of its chordwise
+vortices' GAM, in the file's length unit), in AVL's strip order (a
+YDUPLICATE image's strips in the order of the surface it copies).
 `--mach0` adds the same runs with Mach 0 (`runs_mach0`).  About 5 s.
 """
 
@@ -53,6 +57,32 @@ def runs(name, mach=None):
     return out
 
 
+def strips(name, alpha=4.0):
+    s = optvl.OVLSolver(geo_file=name)
+    s.set_variable("alpha", alpha)
+    s.set_variable("beta", 0.0)
+    s.execute_run()
+    gam = s.get_avl_fort_arr("VRTX_R", "GAM")
+    first = s.get_avl_fort_arr("STRP_I", "IJFRST")
+    count = s.get_avl_fort_arr("STRP_I", "NVSTRP")
+    rle = s.get_avl_fort_arr("STRP_R", "RLE")
+    out = []
+    j = 0
+    for surface, data in s.get_strip_forces().items():
+        for _ in range(len(data["chord"])):
+            a = int(first[j]) - 1
+            out.append(
+                {
+                    "surface": surface,
+                    "y_le": float(rle[j, 1]),
+                    "z_le": float(rle[j, 2]),
+                    "circulation": float(gam[a : a + int(count[j])].sum()),
+                }
+            )
+            j += 1
+    return {"alpha_deg": alpha, "strips": out}
+
+
 def main():
     os.chdir(HERE)
     doc = {
@@ -66,6 +96,7 @@ def main():
         case = {
             "source": "AVL 3.52 (PyPI optvl) on the unchanged file, alpha in degrees, beta 0, no rates, controls 0",
             "runs": runs(name),
+            "strips": strips(name),
         }
         if "--mach0" in sys.argv:
             case["runs_mach0"] = runs(name, mach=0.0)
