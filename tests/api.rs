@@ -1685,3 +1685,136 @@ async fn a_west_wind_as_speed_and_direction_gives_the_same_analysis_as_its_compo
     assert_eq!(a["guidance"], b["guidance"]);
     assert_eq!(a["drift"], b["drift"]);
 }
+
+/// AVL's Bubble Dancer sample (`samples/bd.avl`, inches) and its airfoil
+/// and body files, with the length unit `unit` (none: not given).
+fn bubble_dancer(file: &str, body: &str, unit: Option<f64>) -> Value {
+    let mut geometry = json!({
+        "avl": avl_data(&format!("samples/{file}")),
+        "airfoils": {
+            "ag35.dat": avl_data("samples/ag35.dat"),
+            "ag36.dat": avl_data("samples/ag36.dat"),
+            "ag37.dat": avl_data("samples/ag37.dat"),
+            body: avl_data(&format!("samples/{body}")),
+        },
+    });
+    if let Some(u) = unit {
+        geometry["avl_length_unit_m"] = json!(u);
+    }
+    json!({"geometry": geometry, "condition": {"alpha_deg": 4.0}})
+}
+
+async fn aero(request: &Value) -> Value {
+    let (status, _, body) = call(config(), post("/v1/aero", &request.to_string())).await;
+    assert_eq!(status, StatusCode::OK, "{}", String::from_utf8_lossy(&body));
+    json_of(&body)
+}
+
+fn size_warnings(v: &Value) -> Vec<Value> {
+    v["warnings"]
+        .as_array()
+        .expect("warnings")
+        .iter()
+        .filter(|w| w["pointer"] == "/geometry/avl_length_unit_m")
+        .cloned()
+        .collect()
+}
+
+/// An AVL file in inches read with `avl_length_unit_m` = 0.0254 is the same
+/// sail as the file written in metres number by number
+/// (`samples/write_bd_metres.py`); read without it, it is a 117 m sail and
+/// the answer says so.
+#[tokio::test]
+async fn an_avl_file_in_inches_with_its_unit_is_the_sail_written_in_metres() {
+    let inches = aero(&bubble_dancer("bd.avl", "fuseBD.dat", Some(0.0254))).await;
+    let metres = aero(&bubble_dancer("bd_metres.avl", "fuseBD_metres.dat", None)).await;
+    let close = |a: &Value, b: &Value, what: &str| {
+        let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1e-3),
+            "{what}: inches {a}, metres {b}"
+        );
+    };
+    for q in ["CL", "CDi", "CD", "Cm", "CY", "Cl", "Cn"] {
+        close(&inches["coefficients"][q], &metres["coefficients"][q], q);
+    }
+    for q in [
+        "CL_alpha_per_rad",
+        "Cm_alpha_per_rad",
+        "Cm_q",
+        "Cl_p",
+        "Cn_r",
+    ] {
+        if metres["derivatives"].get(q).is_some() {
+            close(&inches["derivatives"][q], &metres["derivatives"][q], q);
+        }
+    }
+    close(
+        &inches["neutral_point_x_m"],
+        &metres["neutral_point_x_m"],
+        "x_np",
+    );
+    let (si, sm) = (
+        inches["strips"].as_array().unwrap(),
+        metres["strips"].as_array().unwrap(),
+    );
+    assert_eq!(si.len(), sm.len());
+    for (a, b) in si.iter().zip(sm) {
+        for k in 0..3 {
+            close(&a["position_m"][k], &b["position_m"][k], "strip position");
+        }
+        close(&a["chord_m"], &b["chord_m"], "strip chord");
+        close(&a["width_m"], &b["width_m"], "strip width");
+    }
+    assert!(size_warnings(&inches).is_empty(), "{}", inches["warnings"]);
+    assert!(size_warnings(&metres).is_empty(), "{}", metres["warnings"]);
+
+    // The same file without its unit: taken as metres, and warned about
+    // with the plausible range. Coefficients do not depend on the unit.
+    let bare = aero(&bubble_dancer("bd.avl", "fuseBD.dat", None)).await;
+    close(
+        &bare["coefficients"]["CL"],
+        &metres["coefficients"]["CL"],
+        "CL",
+    );
+    close(
+        &json!(bare["neutral_point_x_m"].as_f64().unwrap() * 0.0254),
+        &metres["neutral_point_x_m"],
+        "x_np in inches",
+    );
+    let w = size_warnings(&bare);
+    assert_eq!(w.len(), 1, "{}", bare["warnings"]);
+    let message = w[0]["message"].as_str().unwrap();
+    for part in ["0.5–50 m", "0.1–500 m²", "avl_length_unit_m", "0.0254"] {
+        assert!(message.contains(part), "{message}");
+    }
+}
+
+#[tokio::test]
+async fn a_bad_avl_length_unit_is_422_at_its_pointer() {
+    for bad in [json!(0.0), json!(-0.0254)] {
+        let mut r = bubble_dancer("bd.avl", "fuseBD.dat", None);
+        r["geometry"]["avl_length_unit_m"] = bad.clone();
+        let (status, headers, body) = call(config(), post("/v1/aero", &r.to_string())).await;
+        let v = assert_problem(
+            status,
+            &headers,
+            &body,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid-request",
+        );
+        assert_eq!(
+            v["errors"][0]["pointer"], "/geometry/avl_length_unit_m",
+            "{v}"
+        );
+    }
+    // Only an AVL file has a unit of its own.
+    let mut r = reference();
+    r["sail"]["geometry"]["avl_length_unit_m"] = json!(0.0254);
+    let (status, _, body) = call(config(), post("/v1/analyze", &r.to_string())).await;
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(
+        json_of(&body)["errors"][0]["pointer"],
+        "/sail/geometry/avl_length_unit_m"
+    );
+}

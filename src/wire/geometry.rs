@@ -39,7 +39,17 @@ pub struct Geometry {
     /// With `avl`: the text of each airfoil file its `AFILE` lines name (and each body file its `BFILE` lines name), keyed by the file name exactly as the line writes it (quotes removed), e.g. {"naca2412.dat": "NACA 2412\n1.0 0.0013\n…"}.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub airfoils: BTreeMap<String, String>,
+    /// With `avl`: metres per length unit of the AVL file (default 1; 0.0254 for a file in inches, 0.3048 in feet). Every length of the file is multiplied by it (the reference area by its square); AVL's coefficients do not depend on it, the forces in newtons and the balance with the tether do. A sail outside 0.5–50 m of span or 0.1–500 m² of area is warned about.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub avl_length_unit_m: Option<f64>,
 }
+
+/// The span of a plausible balloon sail, m: outside it a geometry is warned
+/// about (most often an AVL file in inches or millimetres given without
+/// `avl_length_unit_m`).
+pub const PLAUSIBLE_SAIL_SPAN_M: (f64, f64) = (0.5, 50.0);
+/// The area of a plausible balloon sail, m² (see [`PLAUSIBLE_SAIL_SPAN_M`]).
+pub const PLAUSIBLE_SAIL_AREA_M2: (f64, f64) = (0.1, 500.0);
 
 /// A wing (root at y = 0, the tether end; tip at y = span) and an optional tail.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
@@ -279,6 +289,12 @@ impl Geometry {
                 "give exactly one of `parametric`, `surfaces` (with `reference`) or `avl`",
             ));
         }
+        if self.avl.is_none() && self.avl_length_unit_m.is_some() {
+            return Err(InputError::field(
+                format!("{base}/avl_length_unit_m"),
+                "`avl_length_unit_m` is the length unit of an `avl` geometry; the other forms are in metres",
+            ));
+        }
         if self.avl.is_none() && !self.airfoils.is_empty() {
             return Err(InputError::field(
                 format!("{base}/airfoils"),
@@ -298,19 +314,41 @@ impl Geometry {
         }
         if let Some(text) = &self.avl {
             let airfoil = |name: &str| self.airfoils.get(name).cloned();
+            let unit = self.avl_length_unit(base)?;
             let file = parse_avl_within(text, &airfoil, limits).map_err(|e| avl_error(&e, base))?;
             let pointer = format!("{base}/avl");
+            let geometry = if unit == 1.0 {
+                file.geometry
+            } else {
+                file.geometry.scaled(unit)
+            };
+            let mut warnings: Vec<Warning> = file
+                .warnings
+                .iter()
+                .map(|w| Warning::avl(w, &pointer))
+                .collect();
+            warnings.extend(implausible_size(&geometry, base, self.avl_length_unit_m));
             return Ok(ConvertedGeometry {
-                geometry: file.geometry,
+                geometry,
                 avl_mach: Some(file.mach),
-                warnings: file
-                    .warnings
-                    .iter()
-                    .map(|w| Warning::avl(w, &pointer))
-                    .collect(),
+                warnings,
             });
         }
         self.explicit_surfaces(base)
+    }
+
+    /// `avl_length_unit_m`, validated (finite, > 0); 1 when not given.
+    fn avl_length_unit(&self, base: &str) -> Result<f64, InputError> {
+        match self.avl_length_unit_m {
+            None => Ok(1.0),
+            Some(u) if u.is_finite() && u > 0.0 => Ok(u),
+            Some(u) => Err(InputError::field(
+                format!("{base}/avl_length_unit_m"),
+                format!(
+                    "the AVL file's length unit must be a finite length > 0 in metres (0.0254 for inches), not {u}"
+                ),
+            )),
+        }
     }
 
     /// The `surfaces` form, with its `reference`.
@@ -515,4 +553,60 @@ fn avl_error(e: &AvlError, base: &str) -> InputError {
         }
         _ => InputError::field(format!("{base}/avl"), format!("AVL file: {e}")),
     }
+}
+
+/// The span (extent along y, mirrored copies included) and the planform
+/// area (each segment's mean chord times its length in the y–z plane,
+/// mirrored copies included) of a geometry's lifting surfaces.
+pub fn sail_span_and_area(geometry: &physics::Geometry) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut area = 0.0;
+    for s in &geometry.surfaces {
+        let copies = if s.mirror_y_m.is_some() { 2.0 } else { 1.0 };
+        for section in &s.sections {
+            let y = section.leading_edge_m.y;
+            lo = lo.min(y);
+            hi = hi.max(y);
+            if let Some(y0) = s.mirror_y_m {
+                lo = lo.min(2.0 * y0 - y);
+                hi = hi.max(2.0 * y0 - y);
+            }
+        }
+        for w in s.sections.windows(2) {
+            let d = w[1].leading_edge_m - w[0].leading_edge_m;
+            area += copies * 0.5 * (w[0].chord_m + w[1].chord_m) * d.y.hypot(d.z);
+        }
+    }
+    let span = if hi >= lo { hi - lo } else { 0.0 };
+    (span, area)
+}
+
+/// A warning when an AVL geometry, in metres after its unit, is no
+/// plausible balloon sail ([`PLAUSIBLE_SAIL_SPAN_M`], [`PLAUSIBLE_SAIL_AREA_M2`]).
+fn implausible_size(
+    geometry: &physics::Geometry,
+    base: &str,
+    unit: Option<f64>,
+) -> Option<Warning> {
+    let (span, area) = sail_span_and_area(geometry);
+    let (s0, s1) = PLAUSIBLE_SAIL_SPAN_M;
+    let (a0, a1) = PLAUSIBLE_SAIL_AREA_M2;
+    if (s0..=s1).contains(&span) && (a0..=a1).contains(&area) {
+        return None;
+    }
+    let hint = match unit {
+        None => {
+            "; AVL files carry no unit and this one was read in metres: give `avl_length_unit_m` \
+             (0.0254 for inches, 0.3048 for feet, 0.001 for millimetres) if it is in another unit"
+                .to_string()
+        }
+        Some(u) => format!(" with `avl_length_unit_m` = {u}"),
+    };
+    Some(Warning::field(
+        format!("{base}/avl_length_unit_m"),
+        format!(
+            "the AVL geometry is {span:.3} m in span and {area:.3} m² in area, outside a balloon sail's \
+             plausible {s0}–{s1} m and {a0}–{a1} m²{hint}"
+        ),
+    ))
 }
