@@ -610,7 +610,7 @@ impl Geometry {
         let mut g = self.clone();
         for surface in &mut g.surfaces {
             for section in &mut surface.sections {
-                section.leading_edge_m = section.leading_edge_m * unit;
+                section.leading_edge_m *= unit;
                 section.chord_m *= unit;
             }
             if let Some(y) = &mut surface.mirror_y_m {
@@ -627,7 +627,7 @@ impl Geometry {
         }
         for body in &mut g.bodies {
             for p in &mut body.nodes_m {
-                *p = *p * unit;
+                *p *= unit;
             }
             for r in &mut body.radii_m {
                 *r *= unit;
@@ -637,7 +637,7 @@ impl Geometry {
         r.area_m2 *= unit * unit;
         r.chord_m *= unit;
         r.span_m *= unit;
-        r.point_m = r.point_m * unit;
+        r.point_m *= unit;
         g
     }
 
