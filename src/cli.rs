@@ -15,7 +15,7 @@ use crate::sweep::SweepSettings;
 use crate::wire::diagnostics::{Failure, ProblemType};
 use crate::wire::dynamics::{SimulateRequest, SimulationLimits};
 use crate::wire::geometry::Geometry;
-use crate::wire::request::AnalysisRequest;
+use crate::wire::request::{AnalysisRequest, Sounding, SoundingFormat, Wind};
 use crate::wire::sweep::{SweepRequest, SweepResponse, SweepResult};
 use crate::wire::table;
 use crate::wire::vlm::VlmRequest;
@@ -67,8 +67,8 @@ pub enum Command {
         /// Also the modes of the motion about the trim (as `"dynamics": true`).
         #[arg(long)]
         dynamics: bool,
-        /// A wind table as CSV (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction) replacing the request's `wind`.
-        #[arg(long, value_name = "FILE.csv")]
+        /// The wind replacing the request's `wind`: a radiosonde sounding (Wyoming TEXT:LIST or TEXT:CSV, IGRA2 v2; detected by content) or a CSV table (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction).
+        #[arg(long, value_name = "FILE")]
         wind: Option<PathBuf>,
         #[command(flatten)]
         limits: RequestLimits,
@@ -77,8 +77,8 @@ pub enum Command {
     Modes {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
         file: Option<String>,
-        /// A wind table as CSV (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction) replacing the request's `wind`.
-        #[arg(long, value_name = "FILE.csv")]
+        /// The wind replacing the request's `wind`: a radiosonde sounding (Wyoming TEXT:LIST or TEXT:CSV, IGRA2 v2; detected by content) or a CSV table (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction).
+        #[arg(long, value_name = "FILE")]
         wind: Option<PathBuf>,
         #[command(flatten)]
         limits: RequestLimits,
@@ -89,8 +89,8 @@ pub enum Command {
     Estimate {
         /// JSON analysis request (`-` for standard input); absent: the reference design.
         file: Option<String>,
-        /// A wind table as CSV (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction) replacing the request's `wind`.
-        #[arg(long, value_name = "FILE.csv")]
+        /// The wind replacing the request's `wind`: a radiosonde sounding (Wyoming TEXT:LIST or TEXT:CSV, IGRA2 v2; detected by content) or a CSV table (`altitude_m,east_mps,north_mps` or `altitude_m,speed_mps,direction_deg`, meteorological direction).
+        #[arg(long, value_name = "FILE")]
         wind: Option<PathBuf>,
         #[command(flatten)]
         limits: RequestLimits,
@@ -409,14 +409,16 @@ pub fn run(command: Command) -> Result<String, CliError> {
             let mut request = analysis_request(file, wind)?;
             request.dynamics |= dynamics;
             let deadline = deadline(&limits)?;
-            let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
+            let (mut response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
+            crate::wire::sounding::annotate(&request, &mut response)?;
             Ok(to_json(&response))
         }
         Command::Modes { file, wind, limits } => {
             let mut request = analysis_request(file, wind)?;
             request.dynamics = true;
             let deadline = deadline(&limits)?;
-            let (response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
+            let (mut response, _) = run::analysis(&request, &limits.analysis(), Some(deadline))?;
+            crate::wire::sounding::annotate(&request, &mut response)?;
             Ok(crate::modes::table(&response))
         }
         Command::Simulate(args) => simulate(&args),
@@ -433,8 +435,8 @@ fn deadline(limits: &RequestLimits) -> Result<run::Deadline, CliError> {
         .map_err(|m| InputError::field("--deadline-s", m).into())
 }
 
-/// The request of `file` (or the reference design), with the wind table of
-/// `wind` when one is given.
+/// The request of `file` (or the reference design), with the wind of
+/// `wind` (a sounding or a CSV table) when one is given.
 fn analysis_request(
     file: Option<String>,
     wind: Option<PathBuf>,
@@ -445,7 +447,26 @@ fn analysis_request(
     };
     if let Some(path) = wind {
         let shown = path.display().to_string();
-        request.wind = wind_from_csv(&read_text(&shown)?, &format!("--wind {shown}"))?;
+        let text = read_text(&shown)?;
+        let name = format!("--wind {shown}");
+        let beyond_data = request.wind.beyond_data;
+        request.wind = if sailtrim_winds::detect(&text).is_some() {
+            // Read here so that an error names the file; the request carries the text.
+            let sounding = Sounding {
+                format: SoundingFormat::Auto,
+                text,
+            };
+            crate::wire::sounding::read(&sounding)
+                .map_err(|e| InputError::field(&name, e.message))?;
+            Wind {
+                profile: Vec::new(),
+                sounding: Some(sounding),
+                beyond_data,
+            }
+        } else {
+            wind_from_csv(&text, &name)?
+        };
+        request.wind.beyond_data = beyond_data;
     }
     Ok(request)
 }

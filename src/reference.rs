@@ -113,6 +113,8 @@ pub fn analysis_request() -> AnalysisRequest {
                     })
                 })
                 .collect(),
+            sounding: None,
+            beyond_data: Default::default(),
         },
         control: Control {
             mode: ControlMode::Cl,

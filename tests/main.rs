@@ -6,5 +6,6 @@
 mod api;
 mod cli;
 mod dynamics;
+mod sounding;
 mod studies;
 mod sweep;

@@ -80,7 +80,8 @@ pub async fn analyze(
 ) -> Result<Json<AnalysisResponse>, Problem> {
     let limits = state.config.analysis_limits();
     let response = solve(&state, move |deadline| {
-        let (r, _) = run::analysis(&request, &limits, Some(deadline))?;
+        let (mut r, _) = run::analysis(&request, &limits, Some(deadline))?;
+        crate::wire::sounding::annotate(&request, &mut r)?;
         metrics::histogram!("solver_iterations").record(r.solver.iterations as f64);
         Ok(r)
     })

@@ -27,6 +27,7 @@ use super::request::{
     AeroModelKind, AnalysisRequest, Control, ControlMode, ControlVariable, DEFAULT_ELEVATOR,
     DerivativeAxes, Derivatives, WindRow,
 };
+use super::sounding;
 use super::warning::Warning;
 use super::{FieldError, InputError, pointer_token};
 use crate::lattices::{BuildEach, BuildError, SystemSource};
@@ -209,6 +210,9 @@ impl AnalysisRequest {
             Input::TetherNormalDrag => s("/tether/normal_drag_coefficient"),
             Input::TetherTangentialDrag => s("/tether/tangential_drag_coefficient"),
             Input::TetherSteps => s("/tether/steps"),
+            Input::Wind | Input::WindRow { .. } if self.wind.sounding.is_some() => {
+                s(sounding::TEXT_POINTER)
+            }
             Input::Wind => s("/wind/profile"),
             Input::WindRow { row, field } => self.wind_pointer(*row, field),
             Input::ControlMode => s("/control/mode"),
@@ -268,7 +272,23 @@ impl AnalysisRequest {
                 None
             }
         };
-        let wind = self.wind_profile(limits, shape);
+        let wind = match &self.wind.sounding {
+            None => self.wind_profile(limits, shape),
+            Some(_) if !self.wind.profile.is_empty() => {
+                shape.push(field(
+                    "/wind",
+                    "give exactly one of `profile` or `sounding`",
+                ));
+                None
+            }
+            Some(text) => match sounding::profile(text, limits.max_wind_rows) {
+                Ok((profile, _)) => Some(profile),
+                Err(e) => {
+                    shape.push(e);
+                    None
+                }
+            },
+        };
         let control = self.control_mode(shape);
         let t = &self.tether;
         Some(Inputs {

@@ -17,6 +17,7 @@ pub mod geometry;
 pub mod request;
 pub mod response;
 mod shape;
+pub mod sounding;
 pub mod sweep;
 pub mod table;
 pub mod vlm;

@@ -153,12 +153,63 @@ pub struct Tether {
     pub compare_massless: bool,
 }
 
-/// The wind table.
+/// The wind: a table of rows, or a radiosonde sounding as its text (exactly one of the two).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Wind {
     /// Rows in strictly increasing altitude; linear between rows, held outside the table.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub profile: Vec<WindRow>,
+    /// A sounding as the server sent it; its levels with a wind become the rows (geometric altitude from the geopotential height, US76's `z = r0·H/(r0 − H)`, r0 = 6 356 766 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sounding: Option<Sounding>,
+    /// What to do where the balloon or the sail is beyond the altitudes of the data (default `hold`).
+    #[serde(default, skip_serializing_if = "BeyondData::is_hold")]
+    pub beyond_data: BeyondData,
+}
+
+/// Beyond the altitudes the wind data cover.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum BeyondData {
+    /// The wind of the nearest altitude with data is held; the response says so (`flags.outside_wind_table`, `wind_source.held`, a warning naming the altitudes).
+    #[default]
+    Hold,
+    /// The request is refused (422 at `/wind/beyond_data`) when the balloon or the sail is beyond the data.
+    Refuse,
+}
+
+impl BeyondData {
+    /// Whether this is the default, `hold`.
+    pub fn is_hold(&self) -> bool {
+        *self == BeyondData::Hold
+    }
+}
+
+/// A radiosonde sounding's text.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Sounding {
+    /// How the text is laid out (default `auto`: detected by content).
+    #[serde(default)]
+    pub format: SoundingFormat,
+    /// The whole text: a Wyoming TEXT:LIST page, a Wyoming TEXT:CSV answer, or IGRA2 v2 data records (the first sounding of the text is used).
+    pub text: String,
+}
+
+/// The layouts a sounding's text may have.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SoundingFormat {
+    /// Detected by content.
+    #[default]
+    Auto,
+    /// University of Wyoming TYPE=TEXT:LIST (the HTML page or its `<PRE>` text).
+    WyomingList,
+    /// University of Wyoming TYPE=TEXT:CSV.
+    WyomingCsv,
+    /// IGRA2 version 2 data records (NOAA NCEI).
+    Igra2,
 }
 
 /// One row of the wind table: the wind as east/north components, or as a

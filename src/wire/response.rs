@@ -53,6 +53,9 @@ pub struct AnalysisResponse {
     /// What the request was accepted with but is approximated (e.g. an AVL BODY, modelled as AVL's slender body, or the linearisation of an AVL ST listing), in input order; empty when nothing is.
     #[serde(default)]
     pub warnings: Vec<Warning>,
+    /// Where the wind column came from (the rows of `wind.profile`, or a sounding's station and time), the altitudes its data cover, and the altitudes at which the wind of the nearest data was held.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wind_source: Option<super::sounding::WindSource>,
 }
 
 /// Trim of the sail.
@@ -367,6 +370,7 @@ impl From<&Analysis> for AnalysisResponse {
             optimum: a.optimum.as_ref().map(Optimum::from),
             dynamics: a.dynamics.as_ref().map(Dynamics::from),
             warnings: Vec::new(),
+            wind_source: None,
         }
     }
 }

@@ -105,7 +105,11 @@ pub fn wind_from_csv(text: &str, name: &str) -> Result<Wind, InputError> {
     if profile.is_empty() {
         return Err(fail(None, "the table has a header but no rows".into()));
     }
-    Ok(Wind { profile })
+    Ok(Wind {
+        profile,
+        sounding: None,
+        beyond_data: Default::default(),
+    })
 }
 
 #[cfg(test)]
