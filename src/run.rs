@@ -109,6 +109,8 @@ pub fn analysis(
     let a = solve(request, &converted, run)?;
     let mut response = AnalysisResponse::from(&a);
     response.warnings = converted.warnings;
+    // Where the wind came from, and what of the equilibrium lies beyond it.
+    crate::wire::sounding::annotate(request, &mut response)?;
     Ok((checked(response)?, a))
 }
 

@@ -7,5 +7,6 @@ mod api;
 mod architecture;
 mod cli;
 mod dynamics;
+mod sounding;
 mod studies;
 mod sweep;

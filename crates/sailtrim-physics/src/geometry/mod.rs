@@ -21,7 +21,6 @@ pub mod avl;
 mod camber;
 pub mod mesh;
 pub mod parametric;
-mod scale;
 
 pub use camber::Camber;
 
