@@ -8,6 +8,7 @@ from .analysis_request import AnalysisRequest
 from .analysis_response import AnalysisResponse
 from .atmosphere_response import AtmosphereResponse
 from .balloon import Balloon
+from .beyond_data import BeyondData
 from .binding_constraint import BindingConstraint
 from .binding_limit import BindingLimit
 from .candidate import Candidate
@@ -25,6 +26,8 @@ from .derivatives import Derivatives
 from .diagnostics import Diagnostics
 from .drift import Drift
 from .dynamics import Dynamics
+from .dynamics_diagnostics import DynamicsDiagnostics
+from .dynamics_reason import DynamicsReason
 from .energy_share import EnergyShare
 from .estimate_response import EstimateResponse
 from .failure import Failure
@@ -38,6 +41,7 @@ from .grid_axis import GridAxis
 from .guidance import Guidance
 from .gust_point import GustPoint
 from .health import Health
+from .held_wind import HeldWind
 from .inertia_source_name import InertiaSourceName
 from .inertia_tensor import InertiaTensor
 from .inertia_used import InertiaUsed
@@ -64,6 +68,9 @@ from .simulation_format import SimulationFormat
 from .simulation_sample import SimulationSample
 from .solver import Solver
 from .solver_report import SolverReport
+from .sounding import Sounding
+from .sounding_format import SoundingFormat
+from .sounding_source import SoundingSource
 from .spacing import Spacing
 from .stability import Stability
 from .state import State
@@ -85,6 +92,8 @@ from .vlm_response import VlmResponse
 from .warning import Warning_
 from .wind import Wind
 from .wind_components import WindComponents
+from .wind_source import WindSource
+from .wind_source_kind import WindSourceKind
 from .wind_speed_direction import WindSpeedDirection
 from .wing import Wing
 
@@ -97,6 +106,7 @@ __all__ = (
     "AnalysisResponse",
     "AtmosphereResponse",
     "Balloon",
+    "BeyondData",
     "BindingConstraint",
     "BindingLimit",
     "Candidate",
@@ -114,6 +124,8 @@ __all__ = (
     "Diagnostics",
     "Drift",
     "Dynamics",
+    "DynamicsDiagnostics",
+    "DynamicsReason",
     "EnergyShare",
     "EstimateResponse",
     "Failure",
@@ -127,6 +139,7 @@ __all__ = (
     "Guidance",
     "GustPoint",
     "Health",
+    "HeldWind",
     "InertiaSourceName",
     "InertiaTensor",
     "InertiaUsed",
@@ -153,6 +166,9 @@ __all__ = (
     "SimulationSample",
     "Solver",
     "SolverReport",
+    "Sounding",
+    "SoundingFormat",
+    "SoundingSource",
     "Spacing",
     "Stability",
     "State",
@@ -174,6 +190,8 @@ __all__ = (
     "Warning_",
     "Wind",
     "WindComponents",
+    "WindSource",
+    "WindSourceKind",
     "WindSpeedDirection",
     "Wing",
 )

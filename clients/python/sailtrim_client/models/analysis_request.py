@@ -32,7 +32,7 @@ class AnalysisRequest:
         tether (Tether): The tether. With no mass and no diameter it is the thesis's straight,
             massless line; otherwise a steady cable with weight and drag in the local
             relative wind.
-        wind (Wind): The wind table.
+        wind (Wind): The wind: a table of rows, or a radiosonde sounding as its text (exactly one of the two).
         control (Control): The operating point the equilibrium holds.
         aero_model (AeroModel | None | Unset):
         constants (Constants | None | Unset):

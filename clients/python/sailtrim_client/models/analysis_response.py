@@ -21,6 +21,7 @@ if TYPE_CHECKING:
     from ..models.tether_report import TetherReport
     from ..models.trim import Trim
     from ..models.warning import Warning_
+    from ..models.wind_source import WindSource
 
 
 T = TypeVar("T", bound="AnalysisResponse")
@@ -45,6 +46,7 @@ class AnalysisResponse:
         warnings (list[Warning_] | Unset): What the request was accepted with but is approximated (e.g. an AVL BODY,
             modelled as AVL's slender body, or the linearisation of an AVL ST listing), in input order; empty when nothing
             is.
+        wind_source (None | Unset | WindSource):
     """
 
     trim: Trim
@@ -59,12 +61,14 @@ class AnalysisResponse:
     optimum: None | Optimum | Unset = UNSET
     dynamics: Dynamics | None | Unset = UNSET
     warnings: list[Warning_] | Unset = UNSET
+    wind_source: None | Unset | WindSource = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.dynamics import Dynamics  # noqa: PLC0415
         from ..models.optimum import Optimum  # noqa: PLC0415
         from ..models.tether_report import TetherReport  # noqa: PLC0415
+        from ..models.wind_source import WindSource  # noqa: PLC0415
 
         trim = self.trim.to_dict()
 
@@ -113,6 +117,14 @@ class AnalysisResponse:
                 warnings_item = warnings_item_data.to_dict()
                 warnings.append(warnings_item)
 
+        wind_source: dict[str, Any] | None | Unset
+        if isinstance(self.wind_source, Unset):
+            wind_source = UNSET
+        elif isinstance(self.wind_source, WindSource):
+            wind_source = self.wind_source.to_dict()
+        else:
+            wind_source = self.wind_source
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -135,6 +147,8 @@ class AnalysisResponse:
             field_dict["dynamics"] = dynamics
         if warnings is not UNSET:
             field_dict["warnings"] = warnings
+        if wind_source is not UNSET:
+            field_dict["wind_source"] = wind_source
 
         return field_dict
 
@@ -152,6 +166,7 @@ class AnalysisResponse:
         from ..models.tether_report import TetherReport  # noqa: PLC0415
         from ..models.trim import Trim  # noqa: PLC0415
         from ..models.warning import Warning_  # noqa: PLC0415
+        from ..models.wind_source import WindSource  # noqa: PLC0415
 
         d = dict(src_dict)
         trim = Trim.from_dict(d.pop("trim"))
@@ -230,6 +245,23 @@ class AnalysisResponse:
 
                 warnings.append(warnings_item)
 
+        def _parse_wind_source(data: object) -> None | Unset | WindSource:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                wind_source_type_0 = WindSource.from_dict(data)
+
+                return wind_source_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | Unset | WindSource, data)
+
+        wind_source = _parse_wind_source(d.pop("wind_source", UNSET))
+
         analysis_response = cls(
             trim=trim,
             guidance=guidance,
@@ -243,6 +275,7 @@ class AnalysisResponse:
             optimum=optimum,
             dynamics=dynamics,
             warnings=warnings,
+            wind_source=wind_source,
         )
 
         analysis_response.additional_properties = d

@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.dynamics_reason import DynamicsReason
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -37,6 +38,7 @@ class Dynamics:
         trim_residual_mps2 (float | None | Unset): Largest acceleration the equations of motion leave at the trim, m/s²
             (null without modes).
         failure (None | str | Unset): Why the modes could not be computed (the equilibrium stands); null when they were.
+        failure_reason (DynamicsReason | None | Unset):
     """
 
     inertia: InertiaUsed
@@ -47,6 +49,7 @@ class Dynamics:
     cable_axial_stiffness_n_m: float | None | Unset = UNSET
     trim_residual_mps2: float | None | Unset = UNSET
     failure: None | str | Unset = UNSET
+    failure_reason: DynamicsReason | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -89,6 +92,14 @@ class Dynamics:
         else:
             failure = self.failure
 
+        failure_reason: None | str | Unset
+        if isinstance(self.failure_reason, Unset):
+            failure_reason = UNSET
+        elif isinstance(self.failure_reason, DynamicsReason):
+            failure_reason = self.failure_reason.value
+        else:
+            failure_reason = self.failure_reason
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -108,6 +119,8 @@ class Dynamics:
             field_dict["trim_residual_mps2"] = trim_residual_mps2
         if failure is not UNSET:
             field_dict["failure"] = failure
+        if failure_reason is not UNSET:
+            field_dict["failure_reason"] = failure_reason
 
         return field_dict
 
@@ -173,6 +186,23 @@ class Dynamics:
 
         failure = _parse_failure(d.pop("failure", UNSET))
 
+        def _parse_failure_reason(data: object) -> DynamicsReason | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                failure_reason_type_0 = DynamicsReason(data)
+
+                return failure_reason_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(DynamicsReason | None | Unset, data)
+
+        failure_reason = _parse_failure_reason(d.pop("failure_reason", UNSET))
+
         dynamics = cls(
             inertia=inertia,
             modes=modes,
@@ -182,6 +212,7 @@ class Dynamics:
             cable_axial_stiffness_n_m=cable_axial_stiffness_n_m,
             trim_residual_mps2=trim_residual_mps2,
             failure=failure,
+            failure_reason=failure_reason,
         )
 
         dynamics.additional_properties = d

@@ -33,6 +33,10 @@ class Geometry:
             airfoils (GeometryAirfoils | Unset): With `avl`: the text of each airfoil file its `AFILE` lines name (and each
                 body file its `BFILE` lines name), keyed by the file name exactly as the line writes it (quotes removed), e.g.
                 {"naca2412.dat": "NACA 2412\\n1.0 0.0013\\n…"}.
+            avl_length_unit_m (float | None | Unset): With `avl`: metres per length unit of the AVL file (default 1; 0.0254
+                for a file in inches, 0.3048 in feet). Every length of the file is multiplied by it (the reference area by its
+                square); AVL's coefficients do not depend on it, the forces in newtons and the balance with the tether do. A
+                sail outside 0.5–50 m of span or 0.1–500 m² of area is warned about.
     """
 
     parametric: None | Parametric | Unset = UNSET
@@ -40,6 +44,7 @@ class Geometry:
     reference: None | Reference | Unset = UNSET
     avl: None | str | Unset = UNSET
     airfoils: GeometryAirfoils | Unset = UNSET
+    avl_length_unit_m: float | None | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.parametric import Parametric  # noqa: PLC0415
@@ -83,6 +88,12 @@ class Geometry:
         if not isinstance(self.airfoils, Unset):
             airfoils = self.airfoils.to_dict()
 
+        avl_length_unit_m: float | None | Unset
+        if isinstance(self.avl_length_unit_m, Unset):
+            avl_length_unit_m = UNSET
+        else:
+            avl_length_unit_m = self.avl_length_unit_m
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
@@ -96,6 +107,8 @@ class Geometry:
             field_dict["avl"] = avl
         if airfoils is not UNSET:
             field_dict["airfoils"] = airfoils
+        if avl_length_unit_m is not UNSET:
+            field_dict["avl_length_unit_m"] = avl_length_unit_m
 
         return field_dict
 
@@ -180,12 +193,22 @@ class Geometry:
         else:
             airfoils = GeometryAirfoils.from_dict(_airfoils)
 
+        def _parse_avl_length_unit_m(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        avl_length_unit_m = _parse_avl_length_unit_m(d.pop("avl_length_unit_m", UNSET))
+
         geometry = cls(
             parametric=parametric,
             surfaces=surfaces,
             reference=reference,
             avl=avl,
             airfoils=airfoils,
+            avl_length_unit_m=avl_length_unit_m,
         )
 
         return geometry

@@ -10,6 +10,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.diagnostics import Diagnostics
+    from ..models.dynamics_diagnostics import DynamicsDiagnostics
     from ..models.field_error import FieldError
 
 
@@ -28,6 +29,7 @@ class Problem:
         errors (list[FieldError] | Unset): For invalid requests: each offending field by JSON pointer, with what was
             expected.
         diagnostics (Diagnostics | None | Unset):
+        no_dynamics (DynamicsDiagnostics | None | Unset):
     """
 
     type_: str
@@ -36,10 +38,12 @@ class Problem:
     detail: str
     errors: list[FieldError] | Unset = UNSET
     diagnostics: Diagnostics | None | Unset = UNSET
+    no_dynamics: DynamicsDiagnostics | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.diagnostics import Diagnostics  # noqa: PLC0415
+        from ..models.dynamics_diagnostics import DynamicsDiagnostics  # noqa: PLC0415
 
         type_ = self.type_
 
@@ -64,6 +68,14 @@ class Problem:
         else:
             diagnostics = self.diagnostics
 
+        no_dynamics: dict[str, Any] | None | Unset
+        if isinstance(self.no_dynamics, Unset):
+            no_dynamics = UNSET
+        elif isinstance(self.no_dynamics, DynamicsDiagnostics):
+            no_dynamics = self.no_dynamics.to_dict()
+        else:
+            no_dynamics = self.no_dynamics
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -78,12 +90,15 @@ class Problem:
             field_dict["errors"] = errors
         if diagnostics is not UNSET:
             field_dict["diagnostics"] = diagnostics
+        if no_dynamics is not UNSET:
+            field_dict["no_dynamics"] = no_dynamics
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.diagnostics import Diagnostics  # noqa: PLC0415
+        from ..models.dynamics_diagnostics import DynamicsDiagnostics  # noqa: PLC0415
         from ..models.field_error import FieldError  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -121,6 +136,23 @@ class Problem:
 
         diagnostics = _parse_diagnostics(d.pop("diagnostics", UNSET))
 
+        def _parse_no_dynamics(data: object) -> DynamicsDiagnostics | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                no_dynamics_type_0 = DynamicsDiagnostics.from_dict(data)
+
+                return no_dynamics_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(DynamicsDiagnostics | None | Unset, data)
+
+        no_dynamics = _parse_no_dynamics(d.pop("no_dynamics", UNSET))
+
         problem = cls(
             type_=type_,
             title=title,
@@ -128,6 +160,7 @@ class Problem:
             detail=detail,
             errors=errors,
             diagnostics=diagnostics,
+            no_dynamics=no_dynamics,
         )
 
         problem.additional_properties = d
