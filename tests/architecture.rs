@@ -145,3 +145,36 @@ fn the_physics_crate_has_no_io_http_or_json() {
         found.join("\n")
     );
 }
+
+#[test]
+fn model_failures_are_typed_not_strings() {
+    // A failure of the model (no dynamics, no equilibrium, a stopped budget)
+    // is matched by variant to its problem type and pointer; a `String`
+    // cause would be matched by text again. Parse errors may quote the text
+    // they could not read.
+    let enums = [
+        (
+            "crates/sailtrim-physics/src/dynamics/error.rs",
+            "DynamicsError",
+        ),
+        (
+            "crates/sailtrim-physics/src/analysis/error.rs",
+            "AnalysisError",
+        ),
+        ("crates/sailtrim-physics/src/budget.rs", "Stopped"),
+    ];
+    for (file, name) in enums {
+        let text = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(file))
+            .unwrap_or_else(|e| panic!("{file}: {e}"));
+        let start = text
+            .find(&format!("pub enum {name} {{"))
+            .unwrap_or_else(|| panic!("{file} defines {name}"));
+        let body = &text[start..start + text[start..].find("\n}").expect("the enum ends")];
+        let strings: Vec<&str> = uses(body, "String");
+        assert!(
+            strings.is_empty(),
+            "{name} carries strings:\n{}",
+            strings.join("\n")
+        );
+    }
+}
