@@ -195,7 +195,7 @@ pub fn simulate(
         &dynamics_request.model,
     )
     .map_err(|e| Failure::simulation(e, request))?;
-    dynamics::check_states(&input, model.state_names())?;
+    dynamics::check_states(request, model.state_names())?;
     input.budget = run.budget.clone();
     let trajectory = model.simulate(&input).map_err(|e| match e {
         DynamicsError::Stopped { reason, .. } => run.stopped(reason),

@@ -344,7 +344,12 @@ async fn bad_simulation_inputs_are_422_with_their_pointers() {
         ),
         (
             json!({"perturbation": {"states": {"no_such_state_deg": 1.0}}}),
-            "/perturbation/states",
+            "/perturbation/states/no_such_state_deg",
+        ),
+        // A real state in the wrong unit is unknown, not converted wrongly.
+        (
+            json!({"perturbation": {"states": {"sail_rotation_span_y_m": 1.0}}}),
+            "/perturbation/states/sail_rotation_span_y_m",
         ),
     ];
     for (edit, pointer) in cases {

@@ -484,24 +484,24 @@ impl SimulateRequest {
     }
 }
 
-/// Checks that every state `input` perturbs is one of the model's
-/// (`names`: the physics' (name, unit) pairs), naming the wire's states.
-pub fn check_states(input: &SimulationInput, names: &[(&str, &str)]) -> Result<(), InputError> {
-    let Perturbation::States(list) = &input.perturbation else {
+/// Every state a perturbation names is one of the model's, by its wire
+/// name with its unit (a state given in the wrong unit is refused, not
+/// converted wrongly); an unknown one is a 422 at its own key.
+pub fn check_states(request: &SimulateRequest, names: &[(&str, &str)]) -> Result<(), InputError> {
+    let Some(perturbation) = &request.perturbation else {
         return Ok(());
     };
-    for (name, _) in list {
-        if names.iter().any(|(n, _)| n == name) {
-            continue;
+    let known: Vec<String> = names.iter().map(|(n, u)| wire_state(n, u).0).collect();
+    for key in perturbation.states.keys() {
+        if !known.contains(key) {
+            return Err(InputError::field(
+                format!("/perturbation/states/{}", super::pointer_token(key)),
+                format!(
+                    "no state is named \"{key}\"; the states are: {}",
+                    known.join(", ")
+                ),
+            ));
         }
-        let known: Vec<String> = names.iter().map(|(n, u)| wire_state(n, u).0).collect();
-        return Err(InputError::field(
-            "/perturbation/states",
-            format!(
-                "no state is named \"{name}\" (without its unit); the states are: {}",
-                known.join(", ")
-            ),
-        ));
     }
     Ok(())
 }
