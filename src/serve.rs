@@ -119,6 +119,12 @@ pub struct ServeArgs {
     /// once. Lowered to fit the process's file-descriptor limit.
     #[arg(long, env = "SAILTRIM_MAX_CONNECTIONS", default_value_t = 2048)]
     pub max_connections: usize,
+    /// Most open connections from one client address, so that one client
+    /// (or one flood of half-open connections) cannot take the whole cap;
+    /// beyond it that address's new connections are closed at once. 0: no
+    /// per-address share (behind a reverse proxy every client is one address).
+    #[arg(long, env = "SAILTRIM_MAX_CONNECTIONS_PER_PEER", default_value_t = 512)]
+    pub max_connections_per_peer: usize,
     /// Longest wait for a request's header, seconds (also how long an idle
     /// keep-alive connection stays open).
     #[arg(long, env = "SAILTRIM_HEADER_READ_TIMEOUT_S", default_value_t = 10.0)]
@@ -219,6 +225,7 @@ impl ServeArgs {
             max_sweep_points: self.max_sweep_points,
             sweep_deadline_s: self.sweep_deadline_s,
             max_connections: self.max_connections,
+            max_connections_per_peer: self.max_connections_per_peer,
             header_read_timeout_s: self.header_read_timeout_s,
             body_read_timeout_s: self.body_read_timeout_s,
             write_timeout_s: self.write_timeout_s,
@@ -301,6 +308,7 @@ pub async fn serve_with_metrics(
             settings.clone(),
             stop_rx.clone(),
             Arc::new(Semaphore::new(16)),
+            Peers::new(0),
         ));
     }
     tracing::info!(
@@ -311,7 +319,15 @@ pub async fn serve_with_metrics(
         max_connections,
         "sailtrim listening"
     );
-    loops.spawn(accept_loop(listener, app(state), settings, stop_rx, open));
+    let peers = Peers::new(config.max_connections_per_peer);
+    loops.spawn(accept_loop(
+        listener,
+        app(state),
+        settings,
+        stop_rx,
+        open,
+        peers,
+    ));
     shutdown.await;
     draining.store(true, Ordering::SeqCst);
     tracing::info!(
@@ -357,6 +373,7 @@ async fn accept_loop(
     settings: ConnectionSettings,
     mut stop: watch::Receiver<bool>,
     open: Arc<Semaphore>,
+    peers: Peers,
 ) {
     let mut connections = JoinSet::new();
     let mut accept_errors = RateLimited::new(Duration::from_secs(10));
@@ -366,14 +383,21 @@ async fn accept_loop(
             _ = stopped(&mut stop) => break,
             Some(_) = connections.join_next(), if !connections.is_empty() => {}
             accepted = listener.accept() => match accepted {
-                Ok((stream, _peer)) => {
-                    // Over the cap: closed at once, so that the file
-                    // descriptors and memory stay bounded.
-                    let Ok(permit) = Arc::clone(&open).try_acquire_owned() else {
-                        ::metrics::counter!("http_connections_refused_total").increment(1);
+                Ok((stream, peer)) => {
+                    // Over its address's share, or over the cap: closed at
+                    // once, so that the file descriptors and memory stay
+                    // bounded and one client cannot lock the others out.
+                    let Some(share) = peers.enter(peer.ip()) else {
+                        ::metrics::counter!("http_connections_refused_total", "reason" => "peer").increment(1);
                         drop(stream);
                         continue;
                     };
+                    let Ok(permit) = Arc::clone(&open).try_acquire_owned() else {
+                        ::metrics::counter!("http_connections_refused_total", "reason" => "cap").increment(1);
+                        drop(stream);
+                        continue;
+                    };
+                    let permit = (permit, share);
                     connections.spawn(connection(
                         stream,
                         router.clone(),
@@ -407,6 +431,56 @@ async fn accept_loop(
     }
 }
 
+/// The open connections of each client address, for the per-address share
+/// of the connection cap (a limit of 0 counts nothing).
+#[derive(Clone)]
+struct Peers {
+    limit: usize,
+    open: Arc<std::sync::Mutex<std::collections::HashMap<std::net::IpAddr, usize>>>,
+}
+
+impl Peers {
+    fn new(limit: usize) -> Peers {
+        Peers {
+            limit,
+            open: Arc::default(),
+        }
+    }
+
+    /// A place for one more connection from `ip`, or `None` when the
+    /// address already holds its share.
+    fn enter(&self, ip: std::net::IpAddr) -> Option<PeerShare> {
+        if self.limit == 0 {
+            return Some(PeerShare(None));
+        }
+        let mut open = self.open.lock().unwrap_or_else(|e| e.into_inner());
+        let n = open.entry(ip).or_insert(0);
+        if *n >= self.limit {
+            return None;
+        }
+        *n += 1;
+        Some(PeerShare(Some((self.clone(), ip))))
+    }
+}
+
+/// One connection's place in its address's share, given back on drop.
+struct PeerShare(Option<(Peers, std::net::IpAddr)>);
+
+impl Drop for PeerShare {
+    fn drop(&mut self) {
+        if let Some((peers, ip)) = self.0.take() {
+            let mut open = peers.open.lock().unwrap_or_else(|e| e.into_inner());
+            if let Some(n) = open.get_mut(&ip) {
+                *n -= 1;
+                if *n == 0 {
+                    // The table holds only addresses with open connections.
+                    open.remove(&ip);
+                }
+            }
+        }
+    }
+}
+
 /// Resolves once shutdown begins (or the service is gone).
 async fn stopped(stop: &mut watch::Receiver<bool>) {
     let _ = stop.wait_for(|s| *s).await;
@@ -419,7 +493,7 @@ async fn connection(
     router: Router,
     settings: ConnectionSettings,
     mut stop: watch::Receiver<bool>,
-    _permit: OwnedSemaphorePermit,
+    _permit: (OwnedSemaphorePermit, PeerShare),
 ) {
     let _ = stream.set_nodelay(true);
     let io = TokioIo::new(WriteTimeout::new(stream, settings.write_timeout));

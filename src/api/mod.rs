@@ -51,6 +51,9 @@ pub struct Config {
     pub sweep_deadline_s: f64,
     /// Most open client connections (the serve loop's cap).
     pub max_connections: usize,
+    /// Most open connections from one client address (0: no per-address
+    /// share), so that one client cannot take the whole cap.
+    pub max_connections_per_peer: usize,
     /// Longest wait for a request's header, s; also the idle keep-alive time.
     pub header_read_timeout_s: f64,
     /// Longest a whole request body may take to arrive, s (then 408).

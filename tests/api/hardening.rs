@@ -351,6 +351,51 @@ async fn connections_beyond_the_cap_are_closed_at_once() {
     server.stop().await;
 }
 
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn one_address_holding_its_share_of_connections_does_not_lock_out_another() {
+    let server = start(Config {
+        max_connections: 64,
+        max_connections_per_peer: 16,
+        header_read_timeout_s: 10.0,
+        ..config()
+    })
+    .await;
+    let host = host(&server);
+    let target: std::net::SocketAddr = host.parse().unwrap();
+    // One client's half-open connections: its whole share, and one more.
+    let mut held = Vec::new();
+    for _ in 0..16 {
+        held.push(TcpStream::connect(target).await.unwrap());
+    }
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    let mut extra = TcpStream::connect(target).await.unwrap();
+    let _ = extra
+        .write_all(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+        .await;
+    let got = read_until_closed(&mut extra, Duration::from_millis(1500))
+        .await
+        .expect("the address's 17th connection is closed at once");
+    assert!(got.is_empty(), "{}", String::from_utf8_lossy(&got));
+    // Another address (127.0.0.2 reaches the loopback listener too) is
+    // served meanwhile, within its own share.
+    for i in 0..20 {
+        let socket = tokio::net::TcpSocket::new_v4().unwrap();
+        socket.bind("127.0.0.2:0".parse().unwrap()).unwrap();
+        let mut other = socket.connect(target).await.unwrap();
+        other
+            .write_all(b"GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
+            .await
+            .unwrap();
+        let got = read_until_closed(&mut other, Duration::from_secs(5))
+            .await
+            .expect("answered and closed");
+        let text = String::from_utf8_lossy(&got);
+        assert!(text.starts_with("HTTP/1.1 200"), "request {i}: {text}");
+    }
+    drop(held);
+    server.stop().await;
+}
+
 // ---------- 3. /metrics stays bounded ----------
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
