@@ -5,7 +5,10 @@
 //!
 //! A batch unit (a sweep's) may also *park*: when its output cannot be
 //! delivered (a streaming client that reads slowly) it leaves the worker and
-//! waits on the async runtime, keeping its admission, until there is room.
+//! waits on the async runtime until there is room. A parked unit gives its
+//! admission back (a client that does not read must not hold slots that
+//! other requests could use, nor make `/readyz` and the gauges say busy), and
+//! is admitted again, as any batch unit, before its next step.
 
 use std::future::Future;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -148,30 +151,24 @@ impl SolverPool {
         I: Fn() -> S,
         F: Fn(&mut S) -> Step + Send + Sync + 'static,
     {
-        let mut admitted = 0;
-        while admitted < slots.max(1) {
-            if self.batch_units.fetch_add(1, Ordering::SeqCst) >= self.workers {
-                self.batch_units.fetch_sub(1, Ordering::SeqCst);
-                break;
+        let gate = self.batch_gate();
+        let mut admissions = Vec::new();
+        while admissions.len() < slots.max(1) {
+            match gate.admit() {
+                Some(a) => admissions.push(a),
+                None => break,
             }
-            if self.admitted.fetch_add(1, Ordering::SeqCst) >= self.capacity {
-                self.admitted.fetch_sub(1, Ordering::SeqCst);
-                self.batch_units.fetch_sub(1, Ordering::SeqCst);
-                break;
-            }
-            admitted += 1;
         }
-        if admitted == 0 {
+        if admissions.is_empty() {
             return Err(PoolError::Overloaded);
         }
+        let admitted = admissions.len();
         let runtime = tokio::runtime::Handle::try_current().ok();
-        for _ in 0..admitted {
+        for admission in admissions {
             let unit = BatchUnit {
                 sender: self.sender.clone(),
-                _admission: Admission {
-                    admitted: Arc::clone(&self.admitted),
-                    batch_units: Arc::clone(&self.batch_units),
-                },
+                gate: gate.clone(),
+                admission: Some(admission),
                 state: init(),
                 step: Arc::clone(&step),
                 span: tracing::Span::current(),
@@ -183,9 +180,52 @@ impl SolverPool {
     }
 }
 
-/// A batch unit's admission, given back when the unit is dropped: whether
-/// it finished, panicked, could not be queued, or was parked on a runtime
-/// that shut down.
+impl SolverPool {
+    fn batch_gate(&self) -> BatchGate {
+        BatchGate {
+            admitted: Arc::clone(&self.admitted),
+            batch_units: Arc::clone(&self.batch_units),
+            workers: self.workers,
+            capacity: self.capacity,
+        }
+    }
+}
+
+/// The admission rule of batch units: a place in the pool's capacity, and
+/// at most one unit per worker over all batches.
+#[derive(Clone)]
+struct BatchGate {
+    admitted: Arc<AtomicUsize>,
+    batch_units: Arc<AtomicUsize>,
+    workers: usize,
+    capacity: usize,
+}
+
+impl BatchGate {
+    fn admit(&self) -> Option<Admission> {
+        if self.batch_units.fetch_add(1, Ordering::SeqCst) >= self.workers {
+            self.batch_units.fetch_sub(1, Ordering::SeqCst);
+            return None;
+        }
+        if self.admitted.fetch_add(1, Ordering::SeqCst) >= self.capacity {
+            self.admitted.fetch_sub(1, Ordering::SeqCst);
+            self.batch_units.fetch_sub(1, Ordering::SeqCst);
+            return None;
+        }
+        Some(Admission {
+            admitted: Arc::clone(&self.admitted),
+            batch_units: Arc::clone(&self.batch_units),
+        })
+    }
+}
+
+/// How long a unit back from a park waits before asking for admission
+/// again when the pool is full.
+const READMIT_RETRY: std::time::Duration = std::time::Duration::from_millis(20);
+
+/// A batch unit's admission, given back when the unit is dropped (it
+/// finished, panicked, could not be queued, or its runtime shut down) or
+/// parks.
 struct Admission {
     admitted: Arc<AtomicUsize>,
     batch_units: Arc<AtomicUsize>,
@@ -201,7 +241,9 @@ impl Drop for Admission {
 /// One admitted unit of a batch: runs a step, then queues itself again.
 struct BatchUnit<S, F> {
     sender: SyncSender<Job>,
-    _admission: Admission,
+    gate: BatchGate,
+    /// `None` while parked.
+    admission: Option<Admission>,
     state: S,
     step: Arc<F>,
     span: tracing::Span,
@@ -230,9 +272,20 @@ where
                 Step::Done => drop(unit),
                 Step::Park(room) => match unit.runtime.clone() {
                     Some(runtime) => {
+                        unit.admission = None;
                         runtime.spawn(async move {
-                            if room.await {
-                                unit.enqueue();
+                            if !room.await {
+                                return;
+                            }
+                            // Back in line as any batch unit: the slots
+                            // may have gone to other work meanwhile.
+                            loop {
+                                if let Some(a) = unit.gate.admit() {
+                                    unit.admission = Some(a);
+                                    unit.enqueue();
+                                    return;
+                                }
+                                tokio::time::sleep(READMIT_RETRY).await;
                             }
                         });
                     }

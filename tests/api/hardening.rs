@@ -528,6 +528,11 @@ async fn a_sweep_client_that_stops_reading_is_dropped_with_memory_bounded_and_th
         tokio::time::sleep(Duration::from_millis(250)).await;
     };
     peak = peak.max(server.rss_bytes());
+    // The worker is back as soon as the unit parks (it gives its slot up);
+    // the connection is dropped once the client has read nothing for the
+    // 2 s write timeout. Still not reading, wait for that.
+    tokio::time::sleep(Duration::from_secs(5)).await;
+    peak = peak.max(server.rss_bytes());
     // What reached the client: far fewer than all the points, and a stream
     // that was cut (no final chunk), not a clean end.
     let got = read_until_closed(&mut stalled, Duration::from_secs(5))
@@ -555,6 +560,64 @@ async fn a_sweep_client_that_stops_reading_is_dropped_with_memory_bounded_and_th
         "stalled sweep: {lines} lines delivered, RSS +{} KB, worker freed after {freed:?}",
         grown >> 10
     );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_streamed_sweep_nobody_reads_does_not_hold_the_pool_from_other_sweeps() {
+    // One worker: one batch slot in all. The stalled stream's unit parks
+    // once the socket buffers are full; parked, it must give its slot back.
+    let server = start(Config {
+        workers: 1,
+        queue: 1,
+        write_timeout_s: 30.0,
+        ..config()
+    })
+    .await;
+    let host = host(&server);
+    let socket = tokio::net::TcpSocket::new_v4().unwrap();
+    socket.set_recv_buffer_size(4096).unwrap();
+    let mut stalled = socket.connect(host.parse().unwrap()).await.unwrap();
+    let body = control_sweep(2_000, "full").to_string();
+    let head = post_head(
+        "/v1/sweep",
+        &host,
+        body.len(),
+        &format!("Accept: {NDJSON}\r\n"),
+    );
+    stalled.write_all(head.as_bytes()).await.unwrap();
+    stalled.write_all(body.as_bytes()).await.unwrap();
+    // Let it be admitted, fill the socket buffers and park (about 0.3 s
+    // here); before, its unit kept the one batch slot until the write
+    // timeout dropped it.
+    tokio::time::sleep(Duration::from_secs(2)).await;
+    let client = reqwest::Client::new();
+    let small = control_sweep(2, "summary");
+    let started = std::time::Instant::now();
+    let served = loop {
+        let r = server.post(&client, "/v1/sweep", &small, None).await;
+        if r.status() == 200 {
+            let v: Value = r.json().await.unwrap();
+            assert_eq!(v["failed"], 0, "{v}");
+            break started.elapsed();
+        }
+        assert_eq!(r.status(), 503);
+        // Well before the stalled client's 30 s write timeout would free
+        // the slot (a loaded machine fills the socket buffers slowly).
+        assert!(
+            started.elapsed() < Duration::from_secs(20),
+            "the stalled stream still holds the pool after {:?}",
+            started.elapsed()
+        );
+        tokio::time::sleep(Duration::from_millis(250)).await;
+    };
+    // And the gauges say the pool is free again once the sweep is done.
+    let metrics = reqwest::get(format!("{}/readyz", server.base))
+        .await
+        .unwrap();
+    assert_eq!(metrics.status(), 200);
+    eprintln!("second sweep served {served:?} after the first attempt");
+    drop(stalled);
+    server.stop().await;
 }
 
 // ---------- 9. refusals a keep-alive client can read ----------
