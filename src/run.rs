@@ -107,11 +107,22 @@ pub fn analysis(
 ) -> Result<(AnalysisResponse, Analysis), Failure> {
     let converted = convert(request, run)?;
     let a = solve(request, &converted, run)?;
-    let mut response = AnalysisResponse::from(&a);
-    response.warnings = converted.warnings;
-    // Where the wind came from, and what of the equilibrium lies beyond it.
+    let response = respond(request, converted.warnings, &a)?;
+    Ok((response, a))
+}
+
+/// The answer of an analysis: the physics' result on the wire, with the
+/// conversion's warnings and where the wind came from (and what of the
+/// equilibrium lies beyond it), checked finite.
+fn respond(
+    request: &AnalysisRequest,
+    warnings: Vec<crate::wire::warning::Warning>,
+    a: &Analysis,
+) -> Result<AnalysisResponse, Failure> {
+    let mut response = AnalysisResponse::from(a);
+    response.warnings = warnings;
     crate::wire::sounding::annotate(request, &mut response)?;
-    Ok((checked(response)?, a))
+    checked(response)
 }
 
 /// The chapter-3 closed forms of `request` (validated as for an analysis).
@@ -201,7 +212,9 @@ pub fn simulate(
         DynamicsError::Stopped { reason, .. } => run.stopped(reason),
         other => Failure::simulation(other, request),
     })?;
-    let analysis = checked(AnalysisResponse::from(&a))?;
+    // The same answer as `/v1/analyze` gives for the analysis.
+    let analysis =
+        respond(&analysis_request, converted.warnings, &a).map_err(|e| under("/analysis", e))?;
     checked(SimulateResponse::new(analysis, &trajectory))
 }
 

@@ -265,6 +265,14 @@ fn simulation() -> Value {
 async fn a_simulation_answers_in_json_csv_and_svg() {
     let (status, v) = post_json("/v1/simulate", &simulation()).await;
     assert_eq!(status, StatusCode::OK, "{v}");
+    // Its analysis is the one /v1/analyze gives, where the wind came from
+    // included (it was answered without `wind_source` and warnings).
+    let mut analyze = simulation()["analysis"].clone();
+    analyze["dynamics"] = json!(true);
+    let (_, alone) = post_json("/v1/analyze", &analyze).await;
+    assert_eq!(v["analysis"]["wind_source"], alone["wind_source"], "{v}");
+    assert_eq!(v["analysis"]["wind_source"]["kind"], "profile");
+    assert_eq!(v["analysis"]["warnings"], alone["warnings"]);
     let names = v["state_names"].as_array().expect("names");
     assert_eq!(names.len(), 16);
     assert!(names.contains(&json!("tether_angle_downwind_deg")));
