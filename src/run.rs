@@ -107,7 +107,7 @@ pub fn analysis(
 ) -> Result<(AnalysisResponse, Analysis), Failure> {
     let converted = convert(request, run)?;
     let a = solve(request, &converted, run)?;
-    let response = respond(request, converted.warnings, &a)?;
+    let response = respond(request, converted.warnings, converted.sounding.as_ref(), &a)?;
     Ok((response, a))
 }
 
@@ -117,11 +117,12 @@ pub fn analysis(
 fn respond(
     request: &AnalysisRequest,
     warnings: Vec<crate::wire::warning::Warning>,
+    sounding: Option<&crate::wire::sounding::SoundingSource>,
     a: &Analysis,
 ) -> Result<AnalysisResponse, Failure> {
     let mut response = AnalysisResponse::from(a);
     response.warnings = warnings;
-    crate::wire::sounding::annotate(request, &mut response)?;
+    crate::wire::sounding::annotate(request, sounding, &mut response)?;
     checked(response)
 }
 
@@ -213,8 +214,13 @@ pub fn simulate(
         other => Failure::simulation(other, request),
     })?;
     // The same answer as `/v1/analyze` gives for the analysis.
-    let analysis =
-        respond(&analysis_request, converted.warnings, &a).map_err(|e| under("/analysis", e))?;
+    let analysis = respond(
+        &analysis_request,
+        converted.warnings,
+        converted.sounding.as_ref(),
+        &a,
+    )
+    .map_err(|e| under("/analysis", e))?;
     checked(SimulateResponse::new(analysis, &trajectory))
 }
 

@@ -74,6 +74,10 @@ pub struct Converted {
     pub problem: Problem,
     pub options: Options,
     pub warnings: Vec<Warning>,
+    /// The sounding the wind table was read from, as read (`None` for
+    /// `wind.profile` rows): the response's `wind_source` without reading
+    /// the text again.
+    pub sounding: Option<sounding::SoundingSource>,
 }
 
 impl AnalysisRequest {
@@ -88,7 +92,8 @@ impl AnalysisRequest {
         budget: &Budget,
     ) -> Result<Converted, ConvertError> {
         let mut errors = Vec::new();
-        let inputs = self.inputs(limits, &mut errors);
+        let mut source = None;
+        let inputs = self.inputs(limits, &mut errors, &mut source);
         let mut options = self.options();
         if self.dynamics {
             options.dynamics = self
@@ -128,6 +133,7 @@ impl AnalysisRequest {
             problem,
             options,
             warnings,
+            sounding: source,
         })
     }
 
@@ -242,7 +248,12 @@ impl AnalysisRequest {
 
     /// Everything but the aerodynamics, unchecked (the physics checks);
     /// `None` when the request's shape leaves a part undefined.
-    fn inputs(&self, limits: &AnalysisLimits, shape: &mut Vec<FieldError>) -> Option<Inputs> {
+    fn inputs(
+        &self,
+        limits: &AnalysisLimits,
+        shape: &mut Vec<FieldError>,
+        source: &mut Option<sounding::SoundingSource>,
+    ) -> Option<Inputs> {
         let s = &self.sail;
         let b = &self.balloon;
         let mass = match (b.mass_kg, b.float_altitude_m) {
@@ -277,7 +288,10 @@ impl AnalysisRequest {
                 None
             }
             Some(text) => match sounding::profile(text, limits.max_wind_rows) {
-                Ok((profile, _)) => Some(profile),
+                Ok((profile, read)) => {
+                    *source = Some(read);
+                    Some(profile)
+                }
                 Err(e) => {
                     shape.push(e);
                     None

@@ -170,19 +170,20 @@ pub struct HeldWind {
 /// altitudes of `response.state` beyond it. `wind.beyond_data: "refuse"`
 /// and a point beyond the data: a 422 at `/wind/beyond_data` naming the
 /// altitudes; `hold`: a warning naming them. Also the sounding's header
-/// warning. Call once per analysis response, after the solve.
+/// warning. Call once per analysis response, after the solve, with the
+/// sounding as the conversion read it (`sounding`; `None` for rows).
 pub fn annotate(
     request: &AnalysisRequest,
+    sounding: Option<&SoundingSource>,
     response: &mut AnalysisResponse,
 ) -> Result<(), InputError> {
     let wind = &request.wind;
-    let (kind, rows, sounding, lo, hi) = match &wind.sounding {
-        Some(text) => {
-            let (profile, source) =
-                profile(text, usize::MAX).map_err(|e| InputError::Invalid(vec![e]))?;
+    let (kind, rows, sounding, lo, hi) = match sounding {
+        Some(source) => {
             let [lo, hi] = source.data_altitude_range_m;
-            let n = profile.rows().len();
-            (WindSourceKind::Sounding, n, Some(source), lo, hi)
+            // Every level read is a row of the table.
+            let n = source.levels;
+            (WindSourceKind::Sounding, n, Some(source.clone()), lo, hi)
         }
         None => {
             let alt = wind.profile.iter().map(|r| match r {
